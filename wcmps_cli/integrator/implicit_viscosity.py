@@ -227,7 +227,7 @@ def _initial_guess(v, gx, gy, dt, n_mat, u):
         u[i, 1] = v[i, 1] + dt * gy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # takes wk and prm: inlined (stepper module note)
 def implicit_viscous_acceleration(v, x, kind, phase, wk, prm, free_slip, n_mat, dt, gx, gy):
     """Solve the backward-Euler viscous prediction for u* and store a_visc = (u* - u^m)/dt - g in ``wk.acc``.
 

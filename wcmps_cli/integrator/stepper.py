@@ -7,6 +7,10 @@ terms, in order; each term reads its entry of the
 :class:`~wcmps_cli.integrator.plan.StepPlan` to choose its kernel (a branch per
 step, never inside a pair loop), and the kernels themselves
 (:mod:`~wcmps_cli.physics`) see only arrays and numbers.
+
+The terms that take the parameter and workspace tuples (``prm``, ``wk``: a few hundred machine words
+each) are inlined into :func:`advance` (``inline="always"``): compiled as functions of their own, each
+cost about a second of compile time in passing those tuples, for nothing at run time.
 """
 
 from __future__ import annotations
@@ -138,7 +142,7 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
 
 
 # --------------------------------------------------------------------------- 1. neighbours and boundaries
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def rebuild_neighbours(x, n_dest, prm, wk):
     """Bin, build the neighbour rows, remember the build positions. Returns the largest row length."""
     g = prm.grid
@@ -151,7 +155,7 @@ def rebuild_neighbours(x, n_dest, prm, wk):
     return worst
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def refresh_neighbours(x, n_press, prm, wk):
     """Rebuild the rows if asked (``wk.rebuild``) or stale; False when a row overflowed (rebuild asked again)."""
     if wk.rebuild[0] or list_is_stale(x, prm, wk):
@@ -170,7 +174,7 @@ def _displacement2(x, x_build, out):
         out[i] = dx * dx + dy * dy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def list_is_stale(x, prm, wk):
     """True when some particle has moved more than skin/2 since the list was built."""
     _displacement2(x, wk.x_build, wk.scratch)
@@ -178,7 +182,7 @@ def list_is_stale(x, prm, wk):
     return wk.scratch.max() > half * half
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def boundary_velocities(plan, x, v, kind, n_mat, t, prm, wk):
     """Move the gate rows; return the velocities the viscous terms see (model section 4, M2).
 
@@ -197,7 +201,7 @@ def boundary_velocities(plan, x, v, kind, n_mat, t, prm, wk):
     return wk.v_bc
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def bed_mobility_term(x, v, kind, phase, n_mat, prm, wk):
     """Shields number of each strip's bed surface, then hold the resting bed grains (model section 6, E1-E4)."""
     lat, g, er = prm.lattice, prm.grid, prm.erosion
@@ -213,7 +217,7 @@ def bed_mobility_term(x, v, kind, phase, n_mat, prm, wk):
 
 
 # --------------------------------------------------------------------------- 2-3. rheology
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, prm, wk):
     """Strain rate, effective pressure, yield stress and mu_eff into ``wk`` (model section 7 steps 2-3).
 
@@ -254,7 +258,7 @@ def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, prm, wk)
     return max_kinematic_viscosity(wk.mu_eff, phase, prm.eos.rho0, n_mat, wk.held, plan.erosion) + prm.viscosity.nu_art
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def effective_pressure(plan, x, p, kind, phase, n_mat, n_dest, prm, wk):
     """p' into ``wk.p_eff`` for i < n_dest (model Eq. 19-20; section 6 for submerged grains).
 
@@ -313,7 +317,7 @@ def max_speed(v, n_mat):
     return math.sqrt(m)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def stable_dt(plan, umax, nu_max, prm):
     """min(C dl/(c + |u|max), C_v dl^2/nu_max) (model Eq. 14, 30) [s]; nu_max [m^2/s].
 
@@ -340,7 +344,7 @@ def step_to(t, t_stop, dt):
     return dt, False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def record_dt(dt, umax, prm, stats):
     """dt_stats += (1 if the viscous limit set dt else 0, dt, 1) (:class:`~wcmps_cli.codes.DtStat`)."""
     if dt < prm.time_step.cfl * prm.lattice.dl / (prm.time_step.wave_speed + umax):
@@ -362,7 +366,7 @@ def gravity_ramp(t, t_ramp):
 
 
 # --------------------------------------------------------------------------- 4. prediction
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def viscous_term(plan, v, x, stress, kind, phase, n_mat, n_press, dt, gx, gy, prm, wk):
     """Viscous acceleration a_visc at r^m into ``wk.acc`` (model Eq. 11, 21-23; M5 for the implicit form).
 
@@ -403,7 +407,7 @@ def viscous_term(plan, v, x, stress, kind, phase, n_mat, n_press, dt, gx, gy, pr
         elastic_stress_term(plan, x, stress, kind, phase, n_mat, n_press, dt, prm, wk)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def elastic_stress_update(plan, stress, kind, phase, n_press, dt, prm, wk):
     """Evolve the elastic stress to t + dt (model S1a-b) for material and wall rows; ghosts copy their row.
 
@@ -417,7 +421,7 @@ def elastic_stress_update(plan, stress, kind, phase, n_press, dt, prm, wk):
     copy_ghost_rows(stress, wk.mirror, n_press)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def elastic_stress_term(plan, x, stress, kind, phase, n_mat, n_press, dt, prm, wk):
     """Evolve the elastic stress to t + dt and add its divergence to ``wk.acc`` (model S1).
 
@@ -459,7 +463,7 @@ def commit_prediction(x, v, x_pred, acc, gx, gy, dt, n_mat):
 
 
 # --------------------------------------------------------------------------- 5-6. pressure and correction
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pressure_term(plan, x, kind, phase, n_press, gx, gy, prm, wk, p):
     """n* and the EOS pressure at r* for material and wall rows, then the ghost pressures (model Eq. 13, M1).
 
@@ -480,7 +484,7 @@ def pressure_term(plan, x, kind, phase, n_press, gx, gy, prm, wk, p):
     extrapolate_ghost_pressure(p, x, wk.mirror, n_press, wk.rho_ref, plan.multiphase, eos.rho0[0], gx, gy)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pressure_gradient_term(plan, p, x, kind, phase, n_mat, prm, wk):
     """Pressure acceleration a_p into ``wk.acc`` (model Eq. 9; the pair-density form of section 6)."""
     lat, eos = prm.lattice, prm.eos
@@ -508,7 +512,7 @@ def correct(x, v, acc, dt, n_mat):
         x[i, 1] += dt * dv
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
     """Inelastic collisions of particles closer than the collision distance (model M3); held grains stay put."""
     col = prm.collision
@@ -520,7 +524,7 @@ def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
 
 
 # --------------------------------------------------------------------------- guards
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def check_guards(x, v, nd, n_mat, prm, info):
     """First tripped guard (NOT_FINITE, ESCAPED, DENSITY) or REACHED_STOP; details in ``info``."""
     gd = prm.guards
@@ -548,7 +552,7 @@ def check_guards(x, v, nd, n_mat, prm, info):
     return Status.REACHED_STOP
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def gate_has_cleared(x, n_mat, t, prm):
     """True once the gate's lower edge is a neighbour radius above the top of the material."""
     gate = prm.gate
