@@ -36,6 +36,7 @@ def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict
     n_mat, n_press = s.n_material, s.n_pressure
     x_copy = s.x.copy()
     g = prm.forces
+    reuse = plan.erosion  # as in a step: the rows that stood still (wk.still, from the last step) reuse their sums
     calls = {
         "neighbour_rebuild": lambda: stepper.rebuild_neighbours(x_copy, n_press, prm, wk),
         "staleness_check": lambda: stepper.list_is_stale(x_copy, prm, wk),
@@ -44,13 +45,13 @@ def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict
             plan, s.v, s.x, s.stress.copy(), s.kind, s.phase, n_mat, n_press, sim.clock.dt, g.gx, g.gy, prm, wk
         ),
         "predict": lambda: stepper.predict_positions(s.x, s.v, wk.acc, 0.0, 0.0, 0.0, n_mat, wk.x_pred),
-        "pressure": lambda: stepper.pressure_term(plan, s.x, s.kind, s.phase, n_press, g.gx, g.gy, prm, wk, s.p),
+        "pressure": lambda: stepper.pressure_term(plan, s.x, s.kind, s.phase, n_press, g.gx, g.gy, reuse, prm, wk, s.p),
         "pressure_gradient": lambda: stepper.pressure_gradient_term(plan, s.p, s.x, s.kind, s.phase, n_mat, prm, wk),
         "guards": lambda: stepper.check_guards(s.x, s.v, wk.nd, n_mat, prm, wk.info),
     }
     if plan.rheology:
         calls["rheology"] = lambda: stepper.material_viscosity_term(
-            plan, s.x, s.v, s.p, s.kind, s.phase, n_mat, n_press, prm, wk
+            plan, s.x, s.v, s.p, s.kind, s.phase, n_mat, n_press, reuse, prm, wk
         )
     if plan.collisions:
         col = prm.collision
@@ -59,7 +60,7 @@ def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict
             wk.held, plan.erosion, wk.acc,
         )  # fmt: skip
     if plan.erosion:
-        calls["bed_mobility"] = lambda: stepper.bed_mobility_term(s.x, s.v, s.kind, s.phase, n_mat, prm, wk)
+        calls["bed_mobility"] = lambda: stepper.bed_mobility_term(s.x, s.v, s.kind, s.phase, n_mat, n_press, prm, wk)
     stepper.rebuild_neighbours(x_copy, n_press, prm, wk)
     out = {}
     for name, f in calls.items():

@@ -36,6 +36,7 @@ PAPER_BEADS = (
     "yield_stress: {cohesion: 0.0, friction_angle: 22.0, effective_pressure: dynamic}, "
     "regularisation: papanastasiou, papanastasiou_m: 50.0, mu_max: 100.0}"
 )
+NO_STILL = np.zeros(0, np.int8)  # still rows of a kernel called with skip_still False (physics.bed_mobility.still_rows)
 
 
 # --------------------------------------------------------------------------- cases

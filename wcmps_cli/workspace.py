@@ -33,6 +33,7 @@ class Workspace(NamedTuple):
     cell_start: np.ndarray  # (nx*ny + 1,) int32
     order: np.ndarray  # (n,) int32
     rebuild: np.ndarray  # bool[1]: rebuild the neighbour rows at the next step (see :func:`request_rebuild`)
+    builds: np.ndarray  # int64[1]: neighbour builds so far (a row's sums are reused only on the rows they came from)
     # boundaries
     mirror: np.ndarray  # (n - n_pressure,) int64: the wall particle each ghost takes its pressure from
     v_bc: np.ndarray  # (n, 2) velocities with face no-slip boundary rows [m/s] (plan: NO_SLIP_FACE)
@@ -57,6 +58,8 @@ class Workspace(NamedTuple):
     strip_p_surface: np.ndarray  # (n_strips,) the water's pressure on it [Pa]
     # bed mobility (plan.erosion): else empty
     held: np.ndarray  # (n,) int8: 1 for a resting bed grain held in place this step (E4)
+    held_before: np.ndarray  # (n,) int8: the held flags of the step before
+    still: np.ndarray  # (n,) int8: 1 for a row whose particle and neighbours stood still (bed_mobility.still_rows)
     strip_bed_top: np.ndarray  # (n_strips,) bed surface under the water z_b [m] (E1)
     strip_theta: np.ndarray  # (n_strips,) its Shields number [-] (E2)
     strip_pair: np.ndarray  # (n_strips, 2) int64 (lowest water particle, surface grain) or -1 (E2)
@@ -110,6 +113,7 @@ def allocate(
         cell_start=np.zeros(prm.grid.nx * prm.grid.ny + 1, np.int32),
         order=np.zeros(n, np.int32),
         rebuild=np.ones(1, np.bool_),
+        builds=np.zeros(1, np.int64),
         mirror=ghost_mirrors(state),
         v_bc=np.zeros((n if plan.wall_velocity == WallVelocity.NO_SLIP_FACE else 0, 2)),
         bc_face=face,
@@ -130,6 +134,8 @@ def allocate(
         strip_surface=np.zeros(prm.grid.n_strips if nr and plan.multiphase else 0),
         strip_p_surface=np.zeros(prm.grid.n_strips if nr and plan.multiphase else 0),
         held=np.zeros(n if plan.erosion else 0, np.int8),
+        held_before=np.zeros(n if plan.erosion else 0, np.int8),
+        still=np.zeros(n if plan.erosion else 0, np.int8),
         strip_bed_top=np.zeros(prm.grid.n_strips if plan.erosion else 0),
         strip_theta=np.zeros(prm.grid.n_strips if plan.erosion else 0),
         strip_pair=np.zeros((prm.grid.n_strips if plan.erosion else 0, 2), np.int64),
@@ -169,7 +175,7 @@ def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None)
     if plan.multiphase:
         extra += 8  # rho_ref
     if plan.erosion:
-        extra += 1  # held
+        extra += 3  # held, held_before, still
     return state + base + extra
 
 

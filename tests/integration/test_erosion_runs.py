@@ -79,3 +79,30 @@ def test_restart_of_an_eroding_run_is_bit_identical(tmp_path):
     direct, resumed = run_and_resume(case, 0.05, tmp_path / "ck")
     a, b = direct.sim.state, resumed.sim.state
     assert np.array_equal(a.x, b.x) and np.array_equal(a.v, b.v) and np.array_equal(a.p, b.p)
+
+
+def test_the_still_rows_reuse_their_sums_without_changing_the_run():
+    """An eroding run is bit-identical to one taken a step per call, where no row sum is ever reused (still_rows)."""
+    from wcmps_cli.codes import Status
+    from wcmps_cli.integrator import stepper
+
+    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.15", "output.frame_interval=null"])
+    reused, plain = Run(case).sim, Run(case).sim
+
+    def one_step_per_call(clock, t_stop, n_steps):
+        s = plain.state
+        for _ in range(n_steps):
+            status = stepper.advance(
+                s.x, s.v, s.p, s.stress, s.kind, s.phase, plain.wk, plain.prm, plain.plan, clock, t_stop, 1
+            )
+            if status != Status.STEP_BUDGET:
+                return status
+        return Status.STEP_BUDGET
+
+    plain._advance = one_step_per_call
+    reused.run()
+    plain.run()
+    assert reused.clock.step == plain.clock.step > 1000
+    assert 0.3 < reused.wk.still[: reused.state.n_material].mean() < 1.0  # a large share of the bed was reused
+    for name in ("x", "v", "p", "stress"):
+        np.testing.assert_array_equal(getattr(reused.state, name), getattr(plain.state, name), err_msg=name)

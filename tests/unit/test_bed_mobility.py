@@ -228,3 +228,71 @@ def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
     np.testing.assert_array_equal(grad[free], full_grad[free])
     assert np.all(visc[~free] == 0.0) and np.all(grad[~free] == 0.0)
     assert np.abs(full_visc[~free]).max() > 0.0  # the skipped rows had work to skip
+
+
+def test_still_rows_need_the_particle_and_every_neighbour_at_rest_for_two_steps():
+    """A row is still when its particle and each neighbour is a wall/ghost row or a grain held in both steps."""
+    from ..helpers import neighbour_rows
+
+    g = (np.arange(10) + 0.5) * DL
+    x = np.array([(a, b) for a in g for b in g])
+    n = len(x)
+    kind = np.full(n, Kind.SEDIMENT, np.int8)
+    kind[x[:, 1] < DL] = Kind.WALL  # the bottom row is a wall
+    held = (kind == Kind.SEDIMENT).astype(np.int8)
+    held_before = held.copy()
+    moving = int(np.argmin(np.hypot(x[:, 0] - 0.5 * DL, x[:, 1] - 9.5 * DL)))  # a corner grain, not held
+    just_held = int(np.argmin(np.hypot(x[:, 0] - 9.5 * DL, x[:, 1] - 9.5 * DL)))  # held this step only
+    held[moving] = 0
+    held_before[moving] = 0
+    held_before[just_held] = 0
+    gate = int(np.argmin(np.hypot(x[:, 0] - 9.5 * DL, x[:, 1] - 0.5 * DL)))  # a gate row in the other corner
+    kind[gate] = Kind.GATE
+    re = 3.1 * DL
+    nbr, cnt = neighbour_rows(x, n, re)
+    out = np.full(n, 7, np.int8)
+    bm.still_rows(kind, held, held_before, nbr, cnt, n, out)
+    near = lambda i: np.hypot(*(x - x[i]).T) < re  # noqa: E731 - the row of i and i itself
+    expect = ~(near(moving) | near(just_held) | near(gate))
+    np.testing.assert_array_equal(out, expect.astype(np.int8))
+    assert 0 < expect.sum() < n and out[kind == Kind.WALL].any()
+
+
+def test_still_rows_keep_their_sums_and_the_others_are_unchanged_bit_for_bit():
+    """The rate and density passes skip the still rows' sums (kept from before); every other output is the same."""
+    from wcmps_cli.codes import Kernel
+    from wcmps_cli.operators.weights import lattice_constants
+    from wcmps_cli.physics.elasticity import corrected_strain_rate_and_pressure
+    from wcmps_cli.physics.multiphase import density_and_pressure_multiphase
+
+    from ..helpers import neighbour_rows
+
+    rng = np.random.default_rng(3)
+    g = (np.arange(12) + 0.5) * DL
+    x = np.array([(a, b) for a in g for b in g]) + 0.05 * DL * rng.standard_normal((144, 2))
+    n = len(x)
+    kind = np.where(x[:, 1] < 0.06, Kind.SEDIMENT, Kind.FLUID).astype(np.int8)
+    phase = (kind == Kind.FLUID).astype(np.int8)
+    v, p = rng.standard_normal((n, 2)), 1e3 * rng.random(n)
+    still = ((kind == Kind.SEDIMENT) & (rng.random(n) < 0.6)).astype(np.int8)
+    re, cubic = 3.1 * DL, int(Kernel.CUBIC)
+    n0, _ = lattice_constants(DL, re, cubic)
+    nbr, cnt = neighbour_rows(x, n, re)
+    rho0, none_skipped = np.array([1313.2, 1000.0]), np.zeros(2, np.int64)
+    out = {}
+    for skip in (False, True):
+        rates = [np.full((n, 3), 7.0), np.full((n, 3), 7.0), np.full(n, 7.0), np.full(n, 7.0), np.full(n, 7.0)]
+        dens = [np.full(n, 7.0), np.full(n, 7.0), np.full(n, 7.0)]
+        corrected_strain_rate_and_pressure(
+            v, x, kind, phase, none_skipped, rho0, 0.0, -9.81, True, p, nbr, cnt, n, re, cubic, n0, 2, False, still,
+            skip, *rates,
+        )  # fmt: skip
+        density_and_pressure_multiphase(
+            x, kind, phase, nbr, cnt, n, re, cubic, n0, rho0, 20.0, 0.5, False, still, skip, *dens
+        )  # fmt: skip
+        out[skip] = rates, dens
+    kept = still == 1
+    for full, reused in zip(out[False][0][:4] + out[False][1], out[True][0][:4] + out[True][1], strict=True):
+        np.testing.assert_array_equal(reused[~kept], full[~kept])
+        assert np.all(reused[kept] == 7.0)  # left as they were
+    np.testing.assert_array_equal(out[True][0][4], out[False][0][4])  # p' is summed again on every row

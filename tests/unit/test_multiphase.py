@@ -21,7 +21,7 @@ from wcmps_cli.physics import multiphase as mp
 from wcmps_cli.physics.eos import density_and_pressure
 from wcmps_cli.physics.pressure import pressure_acceleration
 
-from ..helpers import CASES, neighbour_rows
+from ..helpers import CASES, NO_STILL, neighbour_rows
 
 NO_HELD = np.zeros(0, np.int8)  # no eroding bed: the kernels skip no held rows (model E4)
 
@@ -131,7 +131,7 @@ def test_smoothed_density_is_continuous_and_pressure_matches_single_phase_in_the
     n = len(x)
     nd, rho_ref, pm = np.zeros(n), np.zeros(n), np.zeros(n)
     mp.density_and_pressure_multiphase(
-        x, kind, phase, nbr, cnt, n, re, CUBIC, n0, rho0, 20.0, 0.5, False, nd, rho_ref, pm
+        x, kind, phase, nbr, cnt, n, re, CUBIC, n0, rho0, 20.0, 0.5, False, NO_STILL, False, nd, rho_ref, pm
     )
     nd1, p1 = np.zeros(n), np.zeros(n)
     density_and_pressure(x, phase, nbr, cnt, n, re, CUBIC, n0, rho0, 20.0, 0.5, False, nd1, p1)

@@ -13,10 +13,11 @@ from wcmps_cli.codes import EffectivePressure, Kernel, Kind, Law, ViscosityMean,
 from wcmps_cli.config import load_case
 from wcmps_cli.geometry.scene import build_scene
 from wcmps_cli.integrator.plan import build_plan
+from wcmps_cli.operators.rows import interleaved_row
 from wcmps_cli.operators.weights import lattice_constants
 from wcmps_cli.physics import rheology as rh
 
-from ..helpers import COLLAPSE, PAPER_BEADS, WATER, brute_force_rows
+from ..helpers import COLLAPSE, NO_STILL, PAPER_BEADS, WATER, brute_force_rows
 
 pytestmark = pytest.mark.unit
 
@@ -124,7 +125,7 @@ def test_strain_rate_of_linear_field_is_exact_on_lattice():
     e = np.zeros((len(x), 3))
     g = np.zeros(len(x))
     w = np.zeros(len(x))
-    rh.strain_rate(v, x, kind, phase, NONE_SKIPPED, nbr, cnt, len(x), re, CUBIC, n0, 2, False, e, g, w)
+    rh.strain_rate(v, x, kind, phase, NONE_SKIPPED, nbr, cnt, len(x), re, CUBIC, n0, 2, False, NO_STILL, False, e, g, w)
     E = 0.5 * (A + A.T)
     np.testing.assert_allclose(
         e[interior], np.tile([E[0, 0], E[0, 1], E[1, 1]], (interior.sum(), 1)), rtol=1e-12, atol=1e-12
@@ -133,7 +134,7 @@ def test_strain_rate_of_linear_field_is_exact_on_lattice():
     np.testing.assert_allclose(w[interior], 0.5 * (A[0, 1] - A[1, 0]), rtol=1e-12)  # spin W_xy
     # simple shear u = (G y, 0): the shear rate 2|E| is G itself (the factor-2 convention), the spin G/2
     v = np.ascontiguousarray(np.column_stack([4.0 * x[:, 1], np.zeros(len(x))]))
-    rh.strain_rate(v, x, kind, phase, NONE_SKIPPED, nbr, cnt, len(x), re, CUBIC, n0, 2, False, e, g, w)
+    rh.strain_rate(v, x, kind, phase, NONE_SKIPPED, nbr, cnt, len(x), re, CUBIC, n0, 2, False, NO_STILL, False, e, g, w)
     np.testing.assert_allclose(g[interior], 4.0, rtol=1e-12)
     np.testing.assert_allclose(w[interior], 2.0, rtol=1e-12)
 
@@ -228,7 +229,7 @@ def test_granular_collapse_probe_state_keeps_profiles_for_a_restart():
 
 @pytest.mark.parametrize("n", [0, 1, 2, 7, 10, 9623])
 def test_interleaved_rows_are_a_permutation_mixing_both_halves(n):
-    rows = [rh.interleaved_row(q, n) for q in range(n)]
+    rows = [interleaved_row(q, n) for q in range(n)]
     assert sorted(rows) == list(range(n))
     if n >= 4:  # the first half of the iterations (one thread's block) holds rows of both halves
         first = rows[: n // 2]

@@ -32,7 +32,7 @@ from ..codes import (
     WallVelocity,
 )
 from ..neighbours.cell_list import bin_particles, build_neighbour_rows
-from ..physics.bed_mobility import add_bed_shear, bed_shields_number, hold_resting_bed, hold_rows
+from ..physics.bed_mobility import add_bed_shear, bed_shields_number, hold_resting_bed, hold_rows, still_rows
 from ..physics.boundaries import extrapolate_ghost_pressure, face_noslip_velocity, move_gate, set_gate_velocity
 from ..physics.collision import apply_collision, collision_velocity
 from ..physics.elasticity import (
@@ -84,6 +84,10 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
     """
     n_mat = np.searchsorted(kind, N_MATERIAL_KINDS)
     n_press = np.searchsorted(kind, N_PRESSURE_KINDS)
+    # The neighbour build each row-sum pass last ran on (-1: not yet in this call).  With erosion, the rows that
+    # stood still reuse their sums of the last step if the pass runs on the same rows (E4, still_rows).
+    rates_build = -1
+    density_build = -1
     for _ in range(max_steps):
         t = clock[0]
         if t >= t_stop:
@@ -92,14 +96,16 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if not refresh_neighbours(x, n_press, prm, wk):
             return Status.GROW_NEIGHBOURS
         if plan.erosion:  # resting bed grains stop and are held for this step (E1-E4)
-            bed_mobility_term(x, v, kind, phase, n_mat, prm, wk)
+            bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk)
         umax = max_speed(v, n_mat)
         if not math.isfinite(umax):
             wk.info[Info.PARTICLE] = -1
             return Status.NOT_FINITE
         vb = boundary_velocities(plan, x, v, kind, n_mat, t, prm, wk)
         # 2-3. strain rate, effective pressure, yield stress, mu_eff at r^m; they set the viscous dt limit
-        nu_max = material_viscosity_term(plan, x, vb, p, kind, phase, n_mat, n_press, prm, wk)
+        reuse = plan.erosion and wk.builds[0] == rates_build
+        nu_max = material_viscosity_term(plan, x, vb, p, kind, phase, n_mat, n_press, reuse, prm, wk)
+        rates_build = wk.builds[0]
         dt_limit = stable_dt(plan, umax, nu_max, prm)
         if dt_limit < prm.time_step.dt_floor:
             wk.info[Info.VALUE] = dt_limit
@@ -123,7 +129,9 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         record_dt(dt_limit, umax, prm, wk.dt_stats)  # here: a step retried after GROW_NEIGHBOURS counts once
         commit_prediction(x, v, wk.x_pred, wk.acc, gx, gy, dt, n_mat)
         # 5. number density and pressure at r*
-        pressure_term(plan, x, kind, phase, n_press, gx, gy, prm, wk, p)
+        reuse = plan.erosion and wk.builds[0] == density_build
+        pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse, prm, wk, p)
+        density_build = wk.builds[0]
         # 6. pressure correction
         pressure_gradient_term(plan, p, x, kind, phase, n_mat, prm, wk)  # held rows get 0
         correct(x, v, wk.acc, dt, n_mat)
@@ -152,6 +160,7 @@ def rebuild_neighbours(x, n_dest, prm, wk):
         wk.nbr_count,
     )  # fmt: skip
     wk.x_build[:] = x
+    wk.builds[0] += 1
     return worst
 
 
@@ -202,9 +211,11 @@ def boundary_velocities(plan, x, v, kind, n_mat, t, prm, wk):
 
 
 @njit(cache=True, inline="always")
-def bed_mobility_term(x, v, kind, phase, n_mat, prm, wk):
-    """Shields number of each strip's bed surface, then hold the resting bed grains (model section 6, E1-E4)."""
+def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
+    """Shields number of each strip's bed surface, then hold the resting bed grains (model section 6, E1-E4);
+    mark the rows that stood still through this step and the last (:func:`still_rows`)."""
     lat, g, er = prm.lattice, prm.grid, prm.erosion
+    wk.held_before[:] = wk.held
     bin_strips(x, n_mat, g.lo0, lat.dl, wk.strip_start, wk.strip_order)
     bed_shields_number(
         x, v, kind, phase, lat.dl, er.erodes, er.submerged_weight, er.roughness, er.rho_w, wk.strip_start,
@@ -214,12 +225,15 @@ def bed_mobility_term(x, v, kind, phase, n_mat, prm, wk):
         x, v, kind, phase, n_mat, g.lo0, lat.dl, er.erodes, er.grain_d, er.theta_c, er.mobile_depth, er.rest_speed,
         wk.strip_bed_top, wk.strip_theta, wk.held,
     )  # fmt: skip
+    still_rows(kind, wk.held, wk.held_before, wk.nbr, wk.nbr_count, n_press, wk.still)
 
 
 # --------------------------------------------------------------------------- 2-3. rheology
 @njit(cache=True, inline="always")
-def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, prm, wk):
+def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, reuse_still, prm, wk):
     """Strain rate, effective pressure, yield stress and mu_eff into ``wk`` (model section 7 steps 2-3).
+
+    ``reuse_still``: the rows marked in ``wk.still`` keep the velocity gradients of the last step (see :func:`advance`).
 
     Returns the largest kinematic viscosity, max mu_eff/rho + nu_art, for the viscous dt limit
     [m^2/s] (0 for the implicit step, which has no such limit); without a rheology the constant bound
@@ -234,13 +248,13 @@ def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, prm, wk)
     if plan.elastic:  # one pass: gradient correction (S3), corrected velocity gradient, smoothed pressure (Eq. 20)
         corrected_strain_rate_and_pressure(
             v, x, kind, phase, rh.rate_free, prm.eos.rho0, prm.forces.gx, prm.forces.gy, rh.hydrostatic_smoothing, p,
-            wk.nbr, wk.nbr_count, n_dest, lat.re, lat.kernel, lat.n0, lat.dim, free_slip, wk.corr, wk.strain, wk.gdot,
-            wk.spin, wk.p_eff,
+            wk.nbr, wk.nbr_count, n_dest, lat.re, lat.kernel, lat.n0, lat.dim, free_slip, wk.still, reuse_still,
+            wk.corr, wk.strain, wk.gdot, wk.spin, wk.p_eff,
         )  # fmt: skip
     else:
         strain_rate(
             v, x, kind, phase, rh.rate_free, wk.nbr, wk.nbr_count, n_dest, lat.re, lat.kernel, lat.n0, lat.dim,
-            free_slip, wk.strain, wk.gdot, wk.spin,
+            free_slip, wk.still, reuse_still, wk.strain, wk.gdot, wk.spin,
         )  # fmt: skip
         if plan.effective_pressure == EffectivePressure.DYNAMIC:
             smoothed_pressure(
@@ -464,8 +478,10 @@ def commit_prediction(x, v, x_pred, acc, gx, gy, dt, n_mat):
 
 # --------------------------------------------------------------------------- 5-6. pressure and correction
 @njit(cache=True, inline="always")
-def pressure_term(plan, x, kind, phase, n_press, gx, gy, prm, wk, p):
+def pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse_still, prm, wk, p):
     """n* and the EOS pressure at r* for material and wall rows, then the ghost pressures (model Eq. 13, M1).
+
+    ``reuse_still``: the rows marked in ``wk.still`` keep n*, <rho> and p of the last step (see :func:`advance`).
 
     Several phases: the Tait pressure uses the smoothed reference density <rho> (model section 6), and
     ghosts continue their wall row with that row's <rho>.
@@ -474,7 +490,7 @@ def pressure_term(plan, x, kind, phase, n_press, gx, gy, prm, wk, p):
     if plan.multiphase:
         density_and_pressure_multiphase(
             x, kind, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, lat.n0, eos.rho0, eos.c0, eos.beta,
-            eos.clip, wk.nd, wk.rho_ref, p,
+            eos.clip, wk.still, reuse_still, wk.nd, wk.rho_ref, p,
         )  # fmt: skip
     else:
         density_and_pressure(

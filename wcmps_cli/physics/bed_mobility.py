@@ -19,9 +19,14 @@ bed grain here moves only where the water erodes it:
   above z_b, sliding) keeps moving until it is slower than the rest speed (deposition).
 
 The held state is read from the velocity (a held grain has u = 0 exactly), so it needs no
-history of its own and a restart stays exact.  The kernels are serial: they do a few operations per particle or
-strip (tens of microseconds at 10^4 particles), less than starting the threads would cost, and they compile in a
-fifth of the time of a parallel kernel.
+history of its own and a restart stays exact.  The per-strip kernels are serial: they do a few operations per
+particle or strip (tens of microseconds at 10^4 particles), less than starting the threads would cost, and they
+compile in a fifth of the time of a parallel kernel.
+
+A held bed is most of an eroding scene, and most of it lies where nothing moves: a row whose particle and
+neighbours all stood still through this step and the last (:func:`still_rows`) has the neighbour sums of
+positions and velocities of the last step, bit for bit, so the step reuses them instead of summing again
+(:func:`~wcmps_cli.integrator.stepper.advance`; the results do not change).
 
 References
 ----------
@@ -39,9 +44,10 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from numba import njit, prange
 
 from ..codes import Kind
+from ..operators.rows import interleaved_row
 
 KARMAN = 0.41  # von Karman's constant [-]
 SHEET_FLOW = 10.0  # sheet-flow layer thickness delta / (theta d) (Sumer et al. 1996) [-]
@@ -194,3 +200,33 @@ def hold_rows(held, acc, ax, ay, n_mat):
         if held[i]:
             acc[i, 0] = ax
             acc[i, 1] = ay
+
+
+@njit(cache=True, inline="always")
+def stood_still(kind, held, held_before, j):
+    """True for a particle at the same place and at rest through this step and the last: a wall or ghost row, or
+    a grain held in both steps (E4; a held grain has u = 0 and does not move, :func:`hold_rows`).  Gate rows move."""
+    k = kind[j]
+    if k == Kind.WALL or k == Kind.GHOST:
+        return True
+    return held[j] != 0 and held_before[j] != 0
+
+
+@njit(cache=True, parallel=True)
+def still_rows(kind, held, held_before, nbr, nbr_count, n_dest, out):
+    """out[i] = 1 where particle i and every particle of its neighbour row stood still (:func:`stood_still`), else 0.
+
+    Such a row's sums over its neighbours of anything made of positions, velocities and phases (the number
+    density and <rho>, the gradient correction, the velocity gradient) are those of the last step, bit for bit,
+    as long as the row itself was not rebuilt in between: the caller checks that.  held, held_before : (n,) int8,
+    the held flags of this step and the last; out : (n,) int8 for i < n_dest.
+    """
+    for q in prange(n_dest):
+        i = interleaved_row(q, n_dest)  # rows stored by kind: water rows end at once, bed rows scan their row
+        still = stood_still(kind, held, held_before, i)
+        if still:
+            for k in range(nbr_count[i]):
+                if not stood_still(kind, held, held_before, nbr[i, k]):
+                    still = False
+                    break
+        out[i] = 1 if still else 0

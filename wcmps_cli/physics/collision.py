@@ -19,9 +19,9 @@ import math
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS
+from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH
 from .bed_mobility import skipped_held_row
-from .rheology import interleaved_row
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)

@@ -36,11 +36,11 @@ import math
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, Kind
+from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
 from .rheology import (
     clear_rate_row,
-    interleaved_row,
     is_gate,
     material_pair_viscosity,
     skips_rate,
@@ -147,6 +147,8 @@ def corrected_strain_rate_and_pressure(
     n0,
     dim,
     free_slip,
+    still,
+    skip_still,
     corr,
     e_out,
     gdot_out,
@@ -160,7 +162,9 @@ def corrected_strain_rate_and_pressure(
     step [Pa]; p_smooth : (n,) out [Pa]; the other outputs as the separate kernels, for i < n_dest.
     ``hydrostatic``, rho0, (gx, gy): the smoothing of :func:`~wcmps_cli.physics.rheology.smoothed_pressure`.
     Rows of a ``rate_free`` phase (:func:`~wcmps_cli.physics.rheology.skips_rate`) get the identity
-    correction and zero rates and p'.
+    correction and zero rates and p'.  With ``skip_still``, a row with still[i] = 1 keeps its correction and rates
+    (its particle and neighbours have not moved since they were computed:
+    :func:`~wcmps_cli.physics.bed_mobility.still_rows`) and sums only p', whose pressures change.
     """
     c = dim / n0
     for q in prange(n_dest):
@@ -170,6 +174,7 @@ def corrected_strain_rate_and_pressure(
             clear_rate_row(i, e_out, gdot_out, spin_out)
             p_smooth[i] = 0.0
             continue
+        moving = not (skip_still and still[i] != 0)
         rho_i = rho0[phase[i]]
         mxx = 0.0
         mxy = 0.0
@@ -189,7 +194,7 @@ def corrected_strain_rate_and_pressure(
             pw, ww = smoothing_pair(p, kind, phase, rho0, rho_i, j, dx, dy, gx, gy, w, hydrostatic)
             sp += pw
             sw += ww
-            if w > 0.0 and not is_gate(kind[j]):
+            if moving and w > 0.0 and not is_gate(kind[j]):
                 f = w / r2
                 mxx += dx * dx * f
                 mxy += dx * dy * f
@@ -201,8 +206,9 @@ def corrected_strain_rate_and_pressure(
                     gxy += du * dy
                     gyx += dv * dx
                     gyy += dv * dy
-        corr[i, 0], corr[i, 1], corr[i, 2] = _inverse_or_identity(c * mxx, c * mxy, c * myy)
-        _corrected_rates(i, gxx, gxy, gyx, gyy, c, corr, e_out, gdot_out, spin_out)
+        if moving:
+            corr[i, 0], corr[i, 1], corr[i, 2] = _inverse_or_identity(c * mxx, c * mxy, c * myy)
+            _corrected_rates(i, gxx, gxy, gyx, gyy, c, corr, e_out, gdot_out, spin_out)
         p_smooth[i] = max(sp / sw, 0.0) if sw > 0.0 else max(p[i], 0.0)
 
 

@@ -34,15 +34,16 @@ import math
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, Kind, PressureGradient
+from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
 from .eos import GAMMA, tait_pressure
-from .rheology import count_above, interleaved_row
+from .rheology import count_above
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def density_and_pressure_multiphase(
-    x, kind, phase, nbr, nbr_count, n_dest, re, kernel, n0, rho0, c0, beta, clip, nd, rho_ref, p
+    x, kind, phase, nbr, nbr_count, n_dest, re, kernel, n0, rho0, c0, beta, clip, still, skip_still, nd, rho_ref, p
 ):
     """n*, the smoothed reference density <rho>_i and the Tait pressure with it (model Eq. 13, section 6).
 
@@ -58,9 +59,14 @@ def density_and_pressure_multiphase(
     kind, phase : (n,) particle kind and phase
     rho0 : (n_phases,) reference (bulk) density of each phase [kg/m^3]
     c0 : sound speed [m/s]; beta : free-surface threshold [-]; clip : negative pressures set to 0
+    still, skip_still : with ``skip_still``, rows with still[i] = 1 keep their outputs (their particle and
+    neighbours have not moved since they were computed: :func:`~wcmps_cli.physics.bed_mobility.still_rows`)
     nd : (n,) out, number density [-]; rho_ref : (n,) out, <rho> [kg/m^3]; p : (n,) out [Pa]; all for i < n_dest
     """
-    for i in prange(n_dest):
+    for q in prange(n_dest):
+        i = interleaved_row(q, n_dest)  # the still rows are stored together: spread them over the threads
+        if skip_still and still[i] != 0:
+            continue
         s = 0.0
         sw = 0.0
         sr = 0.0

@@ -37,6 +37,7 @@ import numpy as np
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, Kind, Law, ViscosityMean
+from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
 
@@ -142,18 +143,6 @@ def is_gate(k):
 
 
 @njit(cache=True, inline="always")
-def interleaved_row(q, n):
-    """Row i of the q-th iteration of a prange over n rows: 0, ceil(n/2), 1, ceil(n/2) + 1, ... (a permutation).
-
-    The parallel loop hands each thread a contiguous block of iterations; the rows are stored by kind (water,
-    then sediment, then walls), so in a pass whose cost depends on the kind, a block of rows in order gives one
-    thread most of the work.  Interleaving the two halves gives each block rows of every part (the outputs,
-    one per row, are the same bit for bit).
-    """
-    return (q >> 1) + (q & 1) * ((n + 1) >> 1)
-
-
-@njit(cache=True, inline="always")
 def skips_rate(kind, phase, rate_free, i):
     """True for a material row whose phase needs no strain rate nor p' (``Params.rheology.rate_free``)."""
     return kind[i] < N_MATERIAL_KINDS and rate_free[phase[i]] != 0
@@ -226,8 +215,9 @@ def velocity_gradient_sums(v, x, kind, nbr, nbr_count, i, re, kernel, free_slip)
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def strain_rate(
-    v, x, kind, phase, rate_free, nbr, nbr_count, n_dest, re, kernel, n0, dim, free_slip, e_out, gdot_out, spin_out
-):
+    v, x, kind, phase, rate_free, nbr, nbr_count, n_dest, re, kernel, n0, dim, free_slip, still, skip_still, e_out,
+    gdot_out, spin_out
+):  # fmt: skip
     """Strain-rate tensor from the MPS velocity gradient (model Eq. 9, section 5).
 
     <grad u>_i = d/n0 sum_j (u_j - u_i) (x) r_ij/|r_ij|^2 W_ij,  E = (grad u + grad u^T)/2,
@@ -240,6 +230,8 @@ def strain_rate(
     v, x : (n, 2) velocity [m/s], position [m]
     kind, phase : (n,) particle kinds and phases; rate_free : (n_phases,) rows of these phases are skipped
     (left 0: :func:`skips_rate`); nbr, nbr_count : neighbour rows of i < n_dest
+    still, skip_still : with ``skip_still``, rows with still[i] = 1 keep their outputs (their particle and
+    neighbours have not moved since they were computed: :func:`~wcmps_cli.physics.bed_mobility.still_rows`)
     e_out : (n, 3) out, (E_xx, E_xy, E_yy) [1/s] for i < n_dest
     gdot_out : (n,) out, shear rate g = 2|E| [1/s]
     spin_out : (n,) out, spin W_xy = (du_x/dy - du_y/dx)/2 [1/s] (the Jaumann rate of the elastic stress)
@@ -249,6 +241,8 @@ def strain_rate(
         i = interleaved_row(q, n_dest)  # skipped and evaluated rows spread over the threads
         if skips_rate(kind, phase, rate_free, i):
             clear_rate_row(i, e_out, gdot_out, spin_out)
+            continue
+        if skip_still and still[i] != 0:
             continue
         uxx, uxy, uyx, uyy = velocity_gradient_sums(v, x, kind, nbr, nbr_count, i, re, kernel, free_slip)
         exx = c * uxx

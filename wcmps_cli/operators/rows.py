@@ -1,0 +1,17 @@
+"""Scheduling of the parallel row loops (rows stored by kind, work that depends on the kind)."""
+
+from __future__ import annotations
+
+from numba import njit
+
+
+@njit(cache=True, inline="always")
+def interleaved_row(q, n):
+    """Row i of the q-th iteration of a prange over n rows: 0, ceil(n/2), 1, ceil(n/2) + 1, ... (a permutation).
+
+    The parallel loop hands each thread a contiguous block of iterations; the rows are stored by kind (water,
+    then sediment, then walls), so in a pass whose cost depends on the kind, a block of rows in order gives one
+    thread most of the work.  Interleaving the two halves gives each block rows of every part (the outputs,
+    one per row, are the same bit for bit).
+    """
+    return (q >> 1) + (q & 1) * ((n + 1) >> 1)
