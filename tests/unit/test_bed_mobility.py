@@ -251,7 +251,7 @@ def test_still_rows_need_the_particle_and_every_neighbour_at_rest_for_two_steps(
     re = 3.1 * DL
     nbr, cnt = neighbour_rows(x, n, re)
     out = np.full(n, 7, np.int8)
-    bm.still_rows(kind, held, held_before, nbr, cnt, n, out)
+    bm.still_rows(kind, held, held_before, nbr, cnt, n, np.zeros(n, np.int8), out)
     near = lambda i: np.hypot(*(x - x[i]).T) < re  # noqa: E731 - the row of i and i itself
     expect = ~(near(moving) | near(just_held) | near(gate))
     np.testing.assert_array_equal(out, expect.astype(np.int8))

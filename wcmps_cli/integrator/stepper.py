@@ -225,7 +225,7 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
         x, v, kind, phase, n_mat, g.lo0, lat.dl, er.erodes, er.grain_d, er.theta_c, er.mobile_depth, er.rest_speed,
         wk.strip_bed_top, wk.strip_theta, wk.held,
     )  # fmt: skip
-    still_rows(kind, wk.held, wk.held_before, wk.nbr, wk.nbr_count, n_press, wk.still)
+    still_rows(kind, wk.held, wk.held_before, wk.nbr, wk.nbr_count, n_press, wk.stood, wk.still)
 
 
 # --------------------------------------------------------------------------- 2-3. rheology

@@ -213,20 +213,23 @@ def stood_still(kind, held, held_before, j):
 
 
 @njit(cache=True, parallel=True)
-def still_rows(kind, held, held_before, nbr, nbr_count, n_dest, out):
+def still_rows(kind, held, held_before, nbr, nbr_count, n_dest, stood, out):
     """out[i] = 1 where particle i and every particle of its neighbour row stood still (:func:`stood_still`), else 0.
 
     Such a row's sums over its neighbours of anything made of positions, velocities and phases (the number
     density and <rho>, the gradient correction, the velocity gradient) are those of the last step, bit for bit,
     as long as the row itself was not rebuilt in between: the caller checks that.  held, held_before : (n,) int8,
-    the held flags of this step and the last; out : (n,) int8 for i < n_dest.
+    the held flags of this step and the last; stood : (n,) int8 work array (:func:`stood_still` of each
+    particle); out : (n,) int8 for i < n_dest.
     """
+    for j in prange(stood.shape[0]):
+        stood[j] = 1 if stood_still(kind, held, held_before, j) else 0
     for q in prange(n_dest):
         i = interleaved_row(q, n_dest)  # rows stored by kind: water rows end at once, bed rows scan their row
-        still = stood_still(kind, held, held_before, i)
+        still = stood[i] != 0
         if still:
             for k in range(nbr_count[i]):
-                if not stood_still(kind, held, held_before, nbr[i, k]):
+                if stood[nbr[i, k]] == 0:
                     still = False
                     break
         out[i] = 1 if still else 0
