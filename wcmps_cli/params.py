@@ -164,6 +164,7 @@ class Implicit(NamedTuple):
 
     tolerance: float  # relative residual [-]
     max_iterations: int
+    theta: float  # weight of the new velocity: 1 backward Euler, 1/2 Crank-Nicolson [-]
 
 
 class Params(NamedTuple):
@@ -293,7 +294,11 @@ def from_case(case: Case) -> Params:
             distance=num.collision.distance * dl,
             restitution=num.collision.restitution,
         ),
-        implicit=Implicit(tolerance=num.implicit_solver.tolerance, max_iterations=num.implicit_solver.max_iterations),
+        implicit=Implicit(
+            tolerance=num.implicit_solver.tolerance,
+            max_iterations=num.implicit_solver.max_iterations,
+            theta=num.implicit_solver.theta,
+        ),
     )
 
 

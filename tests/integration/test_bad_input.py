@@ -59,6 +59,10 @@ BROKEN = {
     "end_time_zero": (mutate(_set(("numerics", "end_time"), 0.0)), ["numerics.end_time", "greater than 0"]),
     "end_time_negative": (mutate(_set(("numerics", "end_time"), -1.0)), ["numerics.end_time"]),
     "unknown_kernel": (mutate(_set(("numerics", "kernel"), "gaussian")), ["numerics.kernel", "'cubic'"]),
+    "theta_below_half": (
+        mutate(_set(("numerics", "implicit_solver"), {"theta": 0.3})),
+        ["numerics.implicit_solver.theta", "0.5"],
+    ),
     "missing_field": (mutate(lambda d: d["numerics"].pop("dl")), ["numerics.dl", "required"]),
     "three_d": (mutate(_set(("dimension",), 3)), ["dimension", "3-D"]),
     "not_a_mapping": ("- just\n- a list\n", ["mapping"]),

@@ -14,7 +14,7 @@ from ..helpers import POISEUILLE
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
 
-def _shear_decay(integration: str, t_end: float, steps: int = 1) -> tuple[float, Simulation]:
+def _shear_decay(integration: str, t_end: float, steps: int = 1, theta: float = 1.0) -> tuple[float, Simulation]:
     """Decay of u_x = U sin(pi y/H) between no-slip walls (Newtonian, nu = 0.01 m^2/s, no gravity).
 
     The run is split into ``steps`` equal intervals (one time step each when t_end/steps is below the
@@ -29,6 +29,7 @@ def _shear_decay(integration: str, t_end: float, steps: int = 1) -> tuple[float,
             "materials.bingham.rheology.mu_max=10.0",
             "numerics.cfl=1.0",
             f"numerics.viscous_integration={integration}",
+            f"numerics.implicit_solver.theta={theta!r}",
             f"numerics.end_time={t_end!r}",
             "output.sample_interval=1.0",
             "analysis=null",
@@ -69,6 +70,22 @@ def test_implicit_shear_decay_far_above_explicit_limit():
     assert lam * dt_i > 0.2  # the slowest mode alone changes by > 20 % per step: far from the small-dt regime
     assert r_imp == pytest.approx((1.0 + lam * dt_i) ** -si.clock.step, rel=0.01)
     assert si.summary()["implicit_solver"]["unconverged_solves"] == 0
+
+
+def test_crank_nicolson_shear_decay_follows_its_amplification_factor():
+    """Given the same mode and steps, theta = 1/2 gives ((1 - lambda dt/2)/(1 + lambda dt/2))^N, not backward Euler's.
+
+    lambda_h from the explicit reference as above; at lambda dt ~ 0.3 the two factors differ by ~15 % over the
+    four steps, against the 1 % the projection on faster modes and the pressure coupling allow.
+    """
+    t_end = 7.6e-3
+    r_exp, se = _shear_decay("explicit", t_end)
+    r_cn, sc = _shear_decay("implicit", t_end, steps=4, theta=0.5)
+    r_be, _ = _shear_decay("implicit", t_end, steps=4)
+    lam = (1.0 - r_exp ** (1.0 / se.clock.step)) / (t_end / se.clock.step)
+    z = lam * t_end / sc.clock.step
+    assert r_cn == pytest.approx(((1.0 - z / 2) / (1.0 + z / 2)) ** sc.clock.step, rel=0.01)
+    assert abs(r_cn - np.exp(-lam * t_end)) < 0.25 * abs(r_be - np.exp(-lam * t_end))  # second against first order
 
 
 def test_explicit_and_implicit_agree_on_poiseuille_start_up():

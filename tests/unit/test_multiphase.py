@@ -147,12 +147,14 @@ def test_smoothed_density_is_continuous_and_pressure_matches_single_phase_in_the
     assert np.all(np.diff(r) <= 1e-9)  # monotone from the bed to the water
 
 
-def test_implicit_viscous_system_is_the_explicit_operator_across_phases():
-    """Given a two-phase lattice with a shear field, the backward-Euler rows imply the explicit acceleration.
+@pytest.mark.parametrize("theta", [1.0, 0.5])
+def test_implicit_viscous_system_is_the_explicit_operator_across_phases(theta):
+    """Given a two-phase lattice with a shear field, the theta-method rows imply the explicit acceleration.
 
     With g = 0, (b - A u)_i / (dt rho_i) = -(L u)_i / rho_i + boundary terms is the acceleration the
-    explicit kernel computes from the same u, mu and neighbours; in particular the artificial
-    viscosity must act only within a phase in both (across the interface it is an interphase
+    explicit kernel computes from the same u, mu and neighbours, whatever theta (the part theta of the
+    force taken at the new velocity and the part 1 - theta at the old one add up at u* = u); in particular
+    the artificial viscosity must act only within a phase in both (across the interface it is an interphase
     drag of nu_art rho ~ 0.2 Pa s here, 200 times the water's viscosity).
     """
     from wcmps_cli.integrator.implicit_viscosity import assemble_viscous_system, viscous_matvec
@@ -190,6 +192,7 @@ def test_implicit_viscous_system_is_the_explicit_operator_across_phases():
         False,
         mean,
         dt,
+        theta,
         0.0,
         0.0,
         coef,

@@ -404,6 +404,13 @@ class ImplicitSolver(Strict):
     max_iterations: int = Field(
         1000, gt=0, description="CG iterations per step before giving up (counted as unconverged) [-]"
     )
+    theta: float = Field(
+        1.0,
+        ge=0.5,
+        le=1.0,
+        description="weight of the new velocity in the viscous step: 1 backward Euler (first order in dt, damps "
+        "every mode), 0.5 Crank-Nicolson (second order, stiff modes undamped) [-]",
+    )
 
 
 class Numerics(Strict):

@@ -1,13 +1,18 @@
-"""Backward-Euler viscous step: a symmetric positive definite system solved by Jacobi-preconditioned CG.
+"""Implicit viscous step (theta method): a symmetric positive definite system solved by Jacobi-preconditioned CG.
 
 With the direct stress divergence (model Eq. 21) and a symmetric interaction viscosity
 mu_ij = mu_ji (harmonic or arithmetic mean), the implicit prediction
 
-    rho_i u_i* - dt 2d/(lambda n0) sum_j K_ij (u_j* - u_i*) W_ij = rho_i (u_i^m + dt g) + boundary terms
+    rho_i u_i* - theta dt F_i(u*) = rho_i (u_i^m + dt g) + (1 - theta) dt F_i(u^m),
+    F_i(u) = 2d/(lambda n0) sum_j K_ij (u_j - u_i) W_ij   (+ the boundary terms below)
 
 is, per velocity component, the linear system ``A u* = b`` with
 
-    A = diag(rho) + dt L,   L_ii = c sum_j K_ij W_ij,   L_ij = -c K_ij W_ij  (c = 2d/(lambda n0)),
+    A = diag(rho) + theta dt L,   L_ii = c sum_j K_ij W_ij,   L_ij = -c K_ij W_ij  (c = 2d/(lambda n0)),
+
+theta = 1 is backward Euler (model M5: first order in dt, every mode damped), theta = 1/2 Crank-Nicolson
+(second order in dt for the viscous term, stiff modes undamped: their amplification tends to -1);
+``numerics.implicit_solver.theta`` chooses it,
 
 where K_ij = mu_ij + nu_art rho_i between material particles of the same phase and mu_ij
 across phases [Pa s].  L is
@@ -18,8 +23,8 @@ between phases.  A no-slip boundary neighbour j (wall or ghost, not the gate) en
 its prescribed velocity u_j and the particle's own viscosity mu_i, as in the explicit kernel:
 its term dt c mu_i W_ij (u_j - u_i*) adds dt c mu_i W_ij to A_ii and dt c mu_i W_ij u_j to b_i.
 
-mu_eff is the one of the start of the step (lagged viscosity, one Picard linearisation), so
-the step is first-order accurate in time and unconditionally stable for the viscous term.
+mu_eff is the one of the start of the step (lagged viscosity, one Picard linearisation); for
+theta >= 1/2 the step is unconditionally stable for the viscous term.
 The artificial viscosity nu_art acts only within a phase, exactly as in the explicit kernel
 (:func:`~wcmps_cli.physics.rheology.viscous_acceleration_variable`): across the
 water-sediment interface it would be an interphase drag of nu_art rho ~ 3 Pa s at dl = 1 cm,
@@ -62,17 +67,19 @@ def assemble_viscous_system(
     free_slip,
     mean,
     dt,
+    theta,
     gx,
     gy,
     coef,
     diag,
     rhs,
 ):
-    """Matrix rows and right-hand side of the backward-Euler viscous step (module docstring).
+    """Matrix rows and right-hand side of the theta-method viscous step (module docstring).
 
-    coef[i, k] = dt c K_ij W_ij [kg/m^3] for material j = nbr[i, k], else 0;
-    diag_i = rho_i + dt c (sum_{j material} K_ij W_ij + sum_{j no-slip boundary} mu_i W_ij) [kg/m^3];
-    b_i = rho_i (u_i^m + dt g) + dt c sum_{j no-slip boundary} mu_i W_ij u_j [kg/(m^2 s)].
+    coef[i, k] = theta dt c K_ij W_ij [kg/m^3] for material j = nbr[i, k], else 0;
+    diag_i = rho_i + theta dt c (sum_{j material} K_ij W_ij + sum_{j no-slip boundary} mu_i W_ij) [kg/m^3];
+    b_i = rho_i (u_i^m + dt g) + theta dt c sum_{j no-slip boundary} mu_i W_ij u_j + (1 - theta) dt F_i(u^m)
+    [kg/(m^2 s)], F_i(u^m) the viscous force of the start of the step (its boundary part with mu_i, as above).
 
     Parameters
     ----------
@@ -80,7 +87,8 @@ def assemble_viscous_system(
     mu : (n,) effective viscosity at the start of the step [Pa s]; rho0 : (n_phases,) [kg/m^3]
     nbr, nbr_count : neighbour rows of i < n_mat; re [m], kernel, n0 [-], lam [m^2], dim
     nu_art : artificial kinematic viscosity [m^2/s]; free_slip : boundary neighbours left out
-    mean : (4,) interaction-viscosity coefficients (must be a symmetric mean); dt [s]; gx, gy [m/s^2]
+    mean : (4,) interaction-viscosity coefficients (must be a symmetric mean); dt [s]; theta in [1/2, 1] [-];
+    gx, gy [m/s^2]
     coef : (>= n_mat, cap) out (the width of nbr); diag : (n,) out; rhs : (n, 2) out (rows i < n_mat written)
     """
     c = dt * 2.0 * dim / (lam * n0)
@@ -88,12 +96,15 @@ def assemble_viscous_system(
     b = mean[1]
     cc = mean[2]
     s = mean[3]
+    explicit = 1.0 - theta
     for i in prange(n_mat):
         mi = mu[i]
         ri = rho0[phase[i]]
         d = ri
         bx = ri * (v[i, 0] + dt * gx)
         by = ri * (v[i, 1] + dt * gy)
+        fx = 0.0  # dt F_i(u^m), the viscous force of the start of the step
+        fy = 0.0
         for k in range(nbr_count[i]):
             j = nbr[i, k]
             dx = x[j, 0] - x[i, 0]
@@ -101,18 +112,20 @@ def assemble_viscous_system(
             w = c * weight_r2(dx * dx + dy * dy, re, kernel)
             if kind[j] < N_MATERIAL_KINDS:
                 kij = material_pair_viscosity(mi, mu[j], phase[j] == phase[i], ri, nu_art, a, b, cc, s) * w
-                coef[i, k] = kij
-                d += kij
-            else:
+            elif free_slip or is_gate(kind[j]):
                 coef[i, k] = 0.0
-                if not (free_slip or is_gate(kind[j])):
-                    kb = mi * w
-                    d += kb
-                    bx += kb * v[j, 0]
-                    by += kb * v[j, 1]
+                continue
+            else:
+                kij = mi * w
+                bx += theta * kij * v[j, 0]
+                by += theta * kij * v[j, 1]
+            coef[i, k] = theta * kij if kind[j] < N_MATERIAL_KINDS else 0.0
+            d += theta * kij
+            fx += kij * (v[j, 0] - v[i, 0])
+            fy += kij * (v[j, 1] - v[i, 1])
         diag[i] = d
-        rhs[i, 0] = bx
-        rhs[i, 1] = by
+        rhs[i, 0] = bx + explicit * fx
+        rhs[i, 1] = by + explicit * fy
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
@@ -229,7 +242,7 @@ def _initial_guess(v, gx, gy, dt, n_mat, u):
 
 @njit(cache=True, inline="always")  # takes wk and prm: inlined (stepper module note)
 def implicit_viscous_acceleration(v, x, kind, phase, wk, prm, free_slip, n_mat, dt, gx, gy):
-    """Solve the backward-Euler viscous prediction for u* and store a_visc = (u* - u^m)/dt - g in ``wk.acc``.
+    """Solve the theta-method viscous prediction for u* and store a_visc = (u* - u^m)/dt - g in ``wk.acc``.
 
     Uses wk.mu_eff of the start of the step; records (solves, iterations, max iterations,
     unconverged solves) in ``wk.cg_stats`` (:class:`~wcmps_cli.codes.CgStat`).  free_slip: boundary
@@ -238,7 +251,7 @@ def implicit_viscous_acceleration(v, x, kind, phase, wk, prm, free_slip, n_mat, 
     lat, visc = prm.lattice, prm.viscosity
     assemble_viscous_system(
         v, x, kind, phase, wk.mu_eff, prm.eos.rho0, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n0, lat.lam,
-        lat.dim, visc.nu_art, free_slip, visc.mean, dt, gx, gy, wk.cg_coef, wk.cg_diag, wk.cg_b,
+        lat.dim, visc.nu_art, free_slip, visc.mean, dt, prm.implicit.theta, gx, gy, wk.cg_coef, wk.cg_diag, wk.cg_b,
     )  # fmt: skip
     _initial_guess(v, gx, gy, dt, n_mat, wk.cg_u)
     iters, converged = pcg_solve(
