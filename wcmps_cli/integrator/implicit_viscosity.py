@@ -43,6 +43,7 @@ import math
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, CgStat
+from ..operators.rows import copy_points
 from ..operators.weights import PAIR_MATH, weight_r2
 from ..physics.rheology import is_gate, material_pair_viscosity
 
@@ -209,7 +210,7 @@ def pcg_solve(diag, coef, nbr, nbr_count, n_rows, b, u, tol, max_iter, r, z, p, 
     if math.sqrt(_dot(r, r, n_rows)) <= stop:
         return 0, True
     _precondition(r, diag, n_rows, z)
-    p[:n_rows] = z[:n_rows]
+    copy_points(z, p, n_rows)
     rz = _dot(r, z, n_rows)
     for it in range(1, max_iter + 1):
         viscous_matvec(p, diag, coef, nbr, nbr_count, n_rows, q)

@@ -32,6 +32,7 @@ from ..codes import (
     WallVelocity,
 )
 from ..neighbours.cell_list import bin_particles, build_neighbour_rows
+from ..operators.rows import copy_points, copy_values
 from ..physics.bed_mobility import add_bed_shear, bed_shields_number, hold_resting_bed, hold_rows, still_rows
 from ..physics.boundaries import extrapolate_ghost_pressure, face_noslip_velocity, move_gate, set_gate_velocity
 from ..physics.collision import apply_collision, collision_velocity
@@ -159,7 +160,7 @@ def rebuild_neighbours(x, n_dest, prm, wk):
         x, n_dest, prm.lattice.r_list, g.lo0, g.lo1, g.cell, g.nx, g.ny, wk.cell_start, wk.order, wk.nbr,
         wk.nbr_count,
     )  # fmt: skip
-    wk.x_build[:] = x
+    copy_points(x, wk.x_build, x.shape[0])
     wk.builds[0] += 1
     return worst
 
@@ -215,7 +216,7 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
     """Shields number of each strip's bed surface, then hold the resting bed grains (model section 6, E1-E4);
     mark the rows that stood still through this step and the last (:func:`still_rows`)."""
     lat, g, er = prm.lattice, prm.grid, prm.erosion
-    wk.held_before[:] = wk.held
+    copy_values(wk.held, wk.held_before, wk.held.shape[0])
     bin_strips(x, n_mat, g.lo0, lat.dl, wk.strip_start, wk.strip_order)
     bed_shields_number(
         x, v, kind, phase, lat.dl, er.erodes, er.submerged_weight, er.roughness, er.rho_w, wk.strip_start,
@@ -283,7 +284,7 @@ def effective_pressure(plan, x, p, kind, phase, n_mat, n_dest, prm, wk):
     if plan.effective_pressure == EffectivePressure.DYNAMIC:
         if plan.multiphase:  # grains carry only the pressure in excess of the pore water's
             if plan.grain_share:  # the total, for the grains' share below
-                wk.grain_share[:n_dest] = wk.p_eff[:n_dest]
+                copy_values(wk.p_eff, wk.grain_share, n_dest)
             if not plan.erosion:  # else bed_mobility_term binned these positions at the start of the step
                 bin_strips(x, n_mat, g.lo0, lat.dl, wk.strip_start, wk.strip_order)
             if plan.pore_pressure == PorePressure.WATER_ABOVE:

@@ -1,4 +1,8 @@
-"""Scheduling of the parallel row loops (rows stored by kind, work that depends on the kind)."""
+"""Row loops: the scheduling of parallel ones (rows stored by kind, work that depends on the kind) and copies.
+
+The copies are loops rather than numpy slice assignments (``dst[:n] = src[:n]``): numpy's shape check there
+has an error path (message formatting) that cost the compiled step seconds of compile time.
+"""
 
 from __future__ import annotations
 
@@ -15,3 +19,18 @@ def interleaved_row(q, n):
     one per row, are the same bit for bit).
     """
     return (q >> 1) + (q & 1) * ((n + 1) >> 1)
+
+
+@njit(cache=True, inline="always")
+def copy_values(src, dst, n):
+    """dst[i] = src[i] for i < n (1-D arrays)."""
+    for i in range(n):
+        dst[i] = src[i]
+
+
+@njit(cache=True, inline="always")
+def copy_points(src, dst, n):
+    """dst[i, 0:2] = src[i, 0:2] for i < n ((n, 2) arrays)."""
+    for i in range(n):
+        dst[i, 0] = src[i, 0]
+        dst[i, 1] = src[i, 1]
