@@ -192,26 +192,37 @@ def test_bad_erosion_input_names_the_field(overrides, message):
         load_case(EROSIONAL, ["numerics.dl=0.02", *overrides])
 
 
-def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
-    """The held rows' accelerations are overwritten by the step, so the viscous and pressure loops skip them (E4)."""
-    from wcmps_cli.codes import Kernel, PressureGradient, ViscosityMean
+def grains_under_water(seed):
+    """A perturbed 12 x 12 lattice, grains (phase 0) below 0.06 m and water (phase 1) above, random u and p, a
+    random 60 % of the grains marked, and its neighbour rows (re = 3.1 dl, cubic kernel)."""
+    from wcmps_cli.codes import Kernel
     from wcmps_cli.operators.weights import lattice_constants
-    from wcmps_cli.physics.multiphase import pressure_acceleration_multiphase
-    from wcmps_cli.physics.rheology import mean_coefficients, viscous_acceleration_variable
 
     from ..helpers import neighbour_rows
 
-    rng = np.random.default_rng(5)
+    rng = np.random.default_rng(seed)
     g = (np.arange(12) + 0.5) * DL
     x = np.array([(a, b) for a in g for b in g]) + 0.05 * DL * rng.standard_normal((144, 2))
     n = len(x)
     kind = np.where(x[:, 1] < 0.06, Kind.SEDIMENT, Kind.FLUID).astype(np.int8)
     phase = (kind == Kind.FLUID).astype(np.int8)
-    v, p, mu = rng.standard_normal((n, 2)), 1e3 * rng.random(n), np.where(phase == 0, 2.0, 1e-3)
-    held = ((kind == Kind.SEDIMENT) & (rng.random(n) < 0.6)).astype(np.int8)
+    v, p = rng.standard_normal((n, 2)), 1e3 * rng.random(n)
+    marked = ((kind == Kind.SEDIMENT) & (rng.random(n) < 0.6)).astype(np.int8)
     re, cubic = 3.1 * DL, int(Kernel.CUBIC)
     n0, lam = lattice_constants(DL, re, cubic)
     nbr, cnt = neighbour_rows(x, n, re)
+    return x, kind, phase, v, p, marked, re, cubic, n0, lam, nbr, cnt
+
+
+def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
+    """The held rows' accelerations are overwritten by the step, so the viscous and pressure loops skip them (E4)."""
+    from wcmps_cli.codes import PressureGradient, ViscosityMean
+    from wcmps_cli.physics.multiphase import pressure_acceleration_multiphase
+    from wcmps_cli.physics.rheology import mean_coefficients, viscous_acceleration_variable
+
+    x, kind, phase, v, p, held, re, cubic, n0, lam, nbr, cnt = grains_under_water(5)
+    n = len(x)
+    mu = np.where(phase == 0, 2.0, 1e-3)
     rho0, mean = np.array([1313.2, 1000.0]), mean_coefficients(ViscosityMean.HARMONIC)
     for skip in (False, True):
         visc, grad = np.full((n, 2), np.nan), np.full((n, 2), np.nan)
@@ -260,24 +271,11 @@ def test_still_rows_need_the_particle_and_every_neighbour_at_rest_for_two_steps(
 
 def test_still_rows_keep_their_sums_and_the_others_are_unchanged_bit_for_bit():
     """The rate and density passes skip the still rows' sums (kept from before); every other output is the same."""
-    from wcmps_cli.codes import Kernel
-    from wcmps_cli.operators.weights import lattice_constants
     from wcmps_cli.physics.elasticity import corrected_strain_rate_and_pressure
     from wcmps_cli.physics.multiphase import density_and_pressure_multiphase
 
-    from ..helpers import neighbour_rows
-
-    rng = np.random.default_rng(3)
-    g = (np.arange(12) + 0.5) * DL
-    x = np.array([(a, b) for a in g for b in g]) + 0.05 * DL * rng.standard_normal((144, 2))
+    x, kind, phase, v, p, still, re, cubic, n0, _, nbr, cnt = grains_under_water(3)
     n = len(x)
-    kind = np.where(x[:, 1] < 0.06, Kind.SEDIMENT, Kind.FLUID).astype(np.int8)
-    phase = (kind == Kind.FLUID).astype(np.int8)
-    v, p = rng.standard_normal((n, 2)), 1e3 * rng.random(n)
-    still = ((kind == Kind.SEDIMENT) & (rng.random(n) < 0.6)).astype(np.int8)
-    re, cubic = 3.1 * DL, int(Kernel.CUBIC)
-    n0, _ = lattice_constants(DL, re, cubic)
-    nbr, cnt = neighbour_rows(x, n, re)
     rho0, none_skipped = np.array([1313.2, 1000.0]), np.zeros(2, np.int64)
     out = {}
     for skip in (False, True):
