@@ -18,8 +18,9 @@
 # Reference: Ritter front 2 sqrt(g h0) t = 1.98 m/s x t as an upper bound (docs/validation.md section 1);
 # profiles at t = 0.25, 0.5, 0.75, 1.0 s are written for comparison with the experiment (no digitised
 # data in reference/ yet).
-# Run: wcmps run cases/erosional_dambreak_fraccarollo2002.yaml  (dl = 5 mm: 11,632 particles, 25,000 steps,
-#      ~200 s on 2 cores); resolution study: wcmps study ... --dl 0.01,0.005,0.0025 (17 s + 200 s + 55 min).
+# Run: wcmps run cases/erosional_dambreak_fraccarollo2002.yaml  (dl = 5 mm: 11,512 particles, 18,037 steps,
+#      ~70 s on 2 cores); resolution study: wcmps study ... --dl 0.01,0.005,0.0025 (21 s + 192 s + 25 min on one
+#      thread with the session-5 code).
 # Known limit: the front runs at 0.3-0.5 of the fixed-bed front from 0.5 s (docs/numerics.md, "A rigid bed
 # eroded at its surface").
 name: erosional_dambreak_fraccarollo2002
