@@ -242,7 +242,7 @@ class Simulation:
 
     def step_plan(self) -> list[dict[str, str]]:
         """The terms of a step, in order, with their forms (for the log and summary.json)."""
-        return describe(self.plan)
+        return describe(self.plan, self.prm.implicit.theta)
 
     # ----------------------------------------------------------------- schedules
     def add_schedule(self, name: str, interval: float, callback, fire_at_start: bool = True) -> Schedule:

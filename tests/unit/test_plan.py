@@ -148,6 +148,8 @@ def test_describe_lists_the_terms_in_step_order():
     assert "viscous limit" in collapse["time step"]
     implicit = {t["term"]: t["form"] for t in describe(plan_of(POISEUILLE, "numerics.viscous_integration=implicit"))}
     assert "backward Euler" in implicit["viscous"] and "viscous limit" not in implicit["time step"]
+    cn = {t["term"]: t["form"] for t in describe(plan_of(POISEUILLE, "numerics.viscous_integration=implicit"), 0.5)}
+    assert "Crank-Nicolson" in cn["viscous"]
     erosional = {t["term"]: t["form"] for t in describe(plan_of(CASES / "erosional_dambreak_fraccarollo2002.yaml"))}
     assert "pair density" in erosional["pressure gradient"] and "pore water" in erosional["rheology"]
     assert "elastic stress" not in collapse

@@ -163,8 +163,19 @@ def _pore_pressure(mats) -> PorePressure:
     return from_name(PorePressure, modes.pop()) if modes else PorePressure.MATERIAL_COLUMN
 
 
-def describe(plan: StepPlan) -> list[dict[str, str]]:
-    """The step as the ordered list of its terms: ``[{"term": ..., "form": ...}, ...]`` (model section 7)."""
+def _theta_method(theta: float) -> str:
+    if theta == 1.0:
+        return "backward Euler"
+    if theta == 0.5:
+        return "Crank-Nicolson"
+    return f"theta method (theta = {theta:g})"
+
+
+def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
+    """The step as the ordered list of its terms: ``[{"term": ..., "form": ...}, ...]`` (model section 7).
+
+    ``theta``: the implicit viscous step's weight of the new velocity (``Params.implicit.theta``).
+    """
     wall = WallVelocity(plan.wall_velocity).name.lower()
     steps = [("neighbours", "cell-list Verlet rows, rebuilt when a particle has moved half the skin")]
     if plan.erosion:
@@ -206,7 +217,7 @@ def describe(plan: StepPlan) -> list[dict[str, str]]:
         ViscousTerm.UNIFORM: "uniform Newtonian Laplacian + artificial viscosity",
         ViscousTerm.DIRECT: "direct div(tau) with mu_ij (Eq. 21), explicit",
         ViscousTerm.INDIRECT: "indirect div(2 mu E) (Eq. 22-23), explicit",
-        ViscousTerm.IMPLICIT: "direct div(tau) with mu_ij (Eq. 21), backward Euler, PCG",
+        ViscousTerm.IMPLICIT: f"direct div(tau) with mu_ij (Eq. 21), {_theta_method(theta)}, PCG",
     }[ViscousTerm(plan.viscous)]
     if viscous:
         steps.append(("viscous", f"{viscous}; walls {wall}"))
