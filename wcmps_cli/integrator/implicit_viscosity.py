@@ -113,14 +113,15 @@ def assemble_viscous_system(
             w = c * weight_r2(dx * dx + dy * dy, re, kernel)
             if kind[j] < N_MATERIAL_KINDS:
                 kij = material_pair_viscosity(mi, mu[j], phase[j] == phase[i], ri, nu_art, a, b, cc, s) * w
+                coef[i, k] = theta * kij
             elif free_slip or is_gate(kind[j]):
                 coef[i, k] = 0.0
                 continue
-            else:
+            else:  # a no-slip boundary row: its prescribed velocity goes to the right-hand side
                 kij = mi * w
+                coef[i, k] = 0.0
                 bx += theta * kij * v[j, 0]
                 by += theta * kij * v[j, 1]
-            coef[i, k] = theta * kij if kind[j] < N_MATERIAL_KINDS else 0.0
             d += theta * kij
             fx += kij * (v[j, 0] - v[i, 0])
             fy += kij * (v[j, 1] - v[i, 1])
