@@ -196,3 +196,19 @@ def test_a_particle_set_that_cannot_be_read_or_leaves_the_domain_is_a_message(tm
             main, ["info", str(HYDROSTATIC), "--set", f"geometry.particles=[{{material: water, file: {tmp_path / f}}}]"]
         )
         assert r.exit_code == 2 and message in r.output and "Traceback" not in r.output, (f, r.output)
+
+
+def test_a_particle_set_is_read_once_while_its_file_is_unchanged(tmp_path):
+    """The scene, the memory estimate and c0 all ask for the set: one read, unless the file changes."""
+    import os
+
+    from wcmps_cli.geometry import scene
+
+    path = tmp_path / "grains.csv"
+    path.write_text("x,y\n0.01,0.02\n0.03,0.02\n")
+    first = scene.read_particle_set(str(path), "here")
+    assert scene.read_particle_set(str(path), "here") is first and not first.flags.writeable
+    path.write_text("x,y\n0.01,0.02\n0.03,0.02\n0.05,0.02\n")
+    os.utime(path, ns=(0, 10**9 + os.stat(path).st_mtime_ns))  # a later time stamp even on a coarse clock
+    again = scene.read_particle_set(str(path), "here")
+    assert len(again) == 3 and again is not first

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -156,16 +158,29 @@ def _carve_obstacles(case: Case, xs, kinds, phs):
     return out
 
 
-def read_particle_set(path: str, where: str) -> np.ndarray:
-    """Positions (n, 2) [m] from a CSV file with x, y columns or from the points of a VTU file."""
-    try:
-        if str(path).lower().endswith(".vtu"):
-            import meshio
+@functools.lru_cache(maxsize=8)
+def _particle_positions(path: str, mtime_ns: int, size: int) -> np.ndarray:
+    """The positions of one particle-set file as it is now (the key carries its time stamp and size), read-only."""
+    if path.lower().endswith(".vtu"):
+        import meshio
 
-            pts = np.asarray(meshio.read(path).points, float)[:, :2]
-        else:
-            cols = read_csv_columns(path, ["x", "y"])
-            pts = np.column_stack([cols["x"], cols["y"]])
+        pts = np.asarray(meshio.read(path).points, float)[:, :2]
+    else:
+        cols = read_csv_columns(path, ["x", "y"])
+        pts = np.column_stack([cols["x"], cols["y"]])
+    pts.flags.writeable = False
+    return pts
+
+
+def read_particle_set(path: str, where: str) -> np.ndarray:
+    """Positions (n, 2) [m] from a CSV file with x, y columns or from the points of a VTU file (read-only array).
+
+    A run asks for a set several times (the material height for c0, the memory estimate, the scene): the file is
+    read once while it is unchanged.
+    """
+    try:
+        stat = Path(path).stat()
+        pts = _particle_positions(str(path), stat.st_mtime_ns, stat.st_size)
     except (OSError, KeyError, ValueError) as exc:
         raise ValueError(
             f"{where}: cannot read particles from {path} ({type(exc).__name__}: {exc}); a CSV needs columns x and y"
