@@ -13,6 +13,12 @@ import numpy as np
 from numba import njit, prange
 
 
+@njit(cache=True, inline="always")
+def cell_index(coord, lo, size, count):
+    """Index of the cell of side ``size`` [m] from ``lo`` [m] that holds ``coord`` [m], clamped to [0, count)."""
+    return min(max(int((coord - lo) / size), 0), count - 1)
+
+
 @njit(cache=True)
 def bin_particles(x, lo0, lo1, cell, nx, ny, cell_start, order):
     """Counting sort of particles into cells.
@@ -28,8 +34,8 @@ def bin_particles(x, lo0, lo1, cell, nx, ny, cell_start, order):
     cell_start[:] = 0
     cid = np.empty(n, np.int32)
     for i in range(n):
-        cx = min(max(int((x[i, 0] - lo0) / cell), 0), nx - 1)
-        cy = min(max(int((x[i, 1] - lo1) / cell), 0), ny - 1)
+        cx = cell_index(x[i, 0], lo0, cell, nx)
+        cy = cell_index(x[i, 1], lo1, cell, ny)
         c = cy * nx + cx
         cid[i] = c
         cell_start[c + 1] += 1
@@ -66,8 +72,8 @@ def build_neighbour_rows(x, n_dest, r_list, lo0, lo1, cell, nx, ny, cell_start, 
     for i in prange(n_dest):
         xi = x[i, 0]
         yi = x[i, 1]
-        cx = min(max(int((xi - lo0) / cell), 0), nx - 1)
-        cy = min(max(int((yi - lo1) / cell), 0), ny - 1)
+        cx = cell_index(xi, lo0, cell, nx)
+        cy = cell_index(yi, lo1, cell, ny)
         gx0 = max(cx - 1, 0)
         gx1 = min(cx + 1, nx - 1)
         k = 0

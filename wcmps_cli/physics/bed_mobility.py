@@ -47,6 +47,7 @@ import math
 from numba import njit, prange
 
 from ..codes import Kind
+from ..neighbours.cell_list import cell_index
 from ..operators.rows import interleaved_row
 
 KARMAN = 0.41  # von Karman's constant [-]
@@ -145,7 +146,7 @@ def hold_resting_bed(
         k = phase[i]
         if kind[i] != Kind.SEDIMENT or erodes[k] == 0:
             continue
-        s = min(max(int((x[i, 0] - lo0) / dl), 0), ns - 1)
+        s = cell_index(x[i, 0], lo0, dl, ns)
         depth = top[s] - x[i, 1]
         if not depth > 0.0:
             continue

@@ -6,6 +6,7 @@ import numpy as np
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, Face, Kind
+from ..neighbours.cell_list import cell_index
 from ..operators.weights import PAIR_MATH, weight_r2
 
 
@@ -146,8 +147,8 @@ def face_noslip_velocity(
             my = 2.0 * lo1 - my
         else:
             my = 2.0 * hi1 - my
-        cx = min(max(int((mx - grid_lo0) / cell), 0), nx - 1)
-        cy = min(max(int((my - grid_lo1) / cell), 0), ny - 1)
+        cx = cell_index(mx, grid_lo0, cell, nx)
+        cy = cell_index(my, grid_lo1, cell, ny)
         sx = 0.0
         sy = 0.0
         sw = 0.0

@@ -34,6 +34,7 @@ import math
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, Kind, PressureGradient
+from ..neighbours.cell_list import cell_index
 from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
@@ -210,7 +211,7 @@ def subtract_water_above(x, kind, n_dest, lo0, dl, rho_pore, g, surface, p_surfa
     for i in prange(n_dest):
         if kind[i] != Kind.SEDIMENT:
             continue
-        s = min(max(int((x[i, 0] - lo0) / dl), 0), ns - 1)
+        s = cell_index(x[i, 0], lo0, dl, ns)
         p_eff[i] = max(p_eff[i] - p_surface[s] - rho_pore * g * (surface[s] - x[i, 1]), 0.0)
 
 
@@ -230,7 +231,7 @@ def buoyant_overburden(x, kind, phase, n_dest, lo0, dl, rho0, rho_pore, g, strip
     for i in prange(n_dest):
         xi = x[i, 0]
         yi = x[i, 1]
-        s0 = min(max(int((xi - lo0) / dl), 0), ns - 1)
+        s0 = cell_index(xi, lo0, dl, ns)
         acc = 0.5 * (rho0[phase[i]] - rho_pore)
         for s in range(max(s0 - 1, 0), min(s0 + 2, ns)):
             for q in range(strip_start[s], strip_start[s + 1]):

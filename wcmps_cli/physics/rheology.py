@@ -37,6 +37,7 @@ import numpy as np
 from numba import njit, prange
 
 from ..codes import N_MATERIAL_KINDS, Kind, Law, ViscosityMean
+from ..neighbours.cell_list import cell_index
 from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
@@ -310,12 +311,12 @@ def bin_strips(x, n_mat, lo0, dl, strip_start, strip_order):
     ns = strip_start.shape[0] - 1
     strip_start[:] = 0
     for i in range(n_mat):
-        s = min(max(int((x[i, 0] - lo0) / dl), 0), ns - 1)
+        s = cell_index(x[i, 0], lo0, dl, ns)
         strip_start[s + 1] += 1
     for s in range(ns):
         strip_start[s + 1] += strip_start[s]
     for i in range(n_mat):  # place, advancing strip_start[s] as a fill pointer ...
-        s = min(max(int((x[i, 0] - lo0) / dl), 0), ns - 1)
+        s = cell_index(x[i, 0], lo0, dl, ns)
         strip_order[strip_start[s]] = i
         strip_start[s] += 1
     for s in range(ns, 0, -1):  # ... then shift the pointers back to the strip starts
@@ -332,7 +333,7 @@ def count_above(x, i, lo0, dl, strip_start, strip_order):
     ns = strip_start.shape[0] - 1
     xi = x[i, 0]
     yi = x[i, 1]
-    s0 = min(max(int((xi - lo0) / dl), 0), ns - 1)
+    s0 = cell_index(xi, lo0, dl, ns)
     count = 0
     for s in range(max(s0 - 1, 0), min(s0 + 2, ns)):
         for q in range(strip_start[s], strip_start[s + 1]):
