@@ -30,7 +30,9 @@ from wcmps_cli.simulation import Simulation
 def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict[str, float]:
     """Seconds per call of each term of a step (the stepper's own term functions) on the current state.
 
-    Best batch mean: robust to noise.  Terms the step plan does not run are left out.
+    Best batch mean: robust to noise.  Terms the step plan does not run are left out.  Each term is called from
+    Python, so its figure includes passing the parameter and workspace tuples, about 50 us: most of what the
+    small terms show (the staleness check alone takes ~14 us at 11.5k particles).
     """
     s, wk, prm, plan = sim.state, sim.wk, sim.prm, sim.plan
     n_mat, n_press = s.n_material, s.n_pressure
