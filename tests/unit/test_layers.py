@@ -277,11 +277,11 @@ def _kernel_modules() -> list[str]:
 
 
 def hashed_modules(monkeypatch) -> set[str]:
-    """The wcmps_cli modules whose source the numba cache key hashes (observed: the files it reads)."""
+    """The wcmps_cli modules whose source the numba cache key hashes (observed: the bytes it hashes)."""
     read: list[Path] = []
     original = Path.read_bytes
 
-    def spy(self):
+    def spy(self):  # the key hashes what read_bytes returns; the numba-import filter reads with read_text
         read.append(Path(self).resolve())
         return original(self)
 
@@ -305,3 +305,4 @@ def test_numba_cache_key_covers_what_the_kernels_import(monkeypatch):
         {str(i) for i in EDGES if i.module in kernels and i.target != ROOT_NAME and i.target not in hashed}
     )
     assert not missing, "kernel modules import sources outside the numba cache key:\n" + "\n".join(missing)
+    assert "wcmps_cli.integrator.plan" not in hashed  # no kernel there: editing it recompiles nothing
