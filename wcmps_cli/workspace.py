@@ -15,6 +15,7 @@ import numpy as np
 from .codes import ViscousTerm, WallVelocity
 from .integrator.plan import StepPlan
 from .params import Params
+from .physics.bed_mobility import stood_still_boundary
 from .physics.boundaries import boundary_faces, nearest_pressure_row
 from .state import ParticleState
 
@@ -58,8 +59,7 @@ class Workspace(NamedTuple):
     strip_p_surface: np.ndarray  # (n_strips,) the water's pressure on it [Pa]
     # bed mobility (plan.erosion): else empty
     held: np.ndarray  # (n,) int8: 1 for a resting bed grain held in place this step (E4)
-    held_before: np.ndarray  # (n,) int8: the held flags of the step before
-    stood: np.ndarray  # (n,) int8: 1 for a particle that stood still (bed_mobility.stood_still)
+    stood: np.ndarray  # (n,) int8: 1 for a particle at rest and in place since the last step (bed_mobility.still_rows)
     still: np.ndarray  # (n,) int8: 1 for a row whose particle and neighbours stood still (bed_mobility.still_rows)
     strip_bed_top: np.ndarray  # (n_strips,) bed surface under the water z_b [m] (E1)
     strip_theta: np.ndarray  # (n_strips,) its Shields number [-] (E2)
@@ -135,8 +135,7 @@ def allocate(
         strip_surface=np.zeros(prm.grid.n_strips if nr and plan.multiphase else 0),
         strip_p_surface=np.zeros(prm.grid.n_strips if nr and plan.multiphase else 0),
         held=np.zeros(n if plan.erosion else 0, np.int8),
-        held_before=np.zeros(n if plan.erosion else 0, np.int8),
-        stood=np.zeros(n if plan.erosion else 0, np.int8),
+        stood=stood_still_boundary(state.kind) if plan.erosion else np.zeros(0, np.int8),
         still=np.zeros(n if plan.erosion else 0, np.int8),
         strip_bed_top=np.zeros(prm.grid.n_strips if plan.erosion else 0),
         strip_theta=np.zeros(prm.grid.n_strips if plan.erosion else 0),
@@ -177,7 +176,7 @@ def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None)
     if plan.multiphase:
         extra += 8  # rho_ref
     if plan.erosion:
-        extra += 4  # held, held_before, stood, still
+        extra += 3  # held, stood, still
     return state + base + extra
 
 

@@ -98,11 +98,12 @@ def test_a_grain_in_the_water_is_not_the_bed_surface():
     assert top == pytest.approx(5 * DL)
 
 
-def held_rows(x, v, kind, phase, theta, top, depth=0.0, rest=0.03, theta_c=0.043, dl=DL):
-    held = np.zeros(len(x), np.int8)
+def held_rows(x, v, kind, phase, theta, top, depth=0.0, rest=0.03, theta_c=0.043, dl=DL, held=None, stood=None):
+    held = np.zeros(len(x), np.int8) if held is None else held
+    stood = np.zeros(len(x), np.int8) if stood is None else stood
     bm.hold_resting_bed(
         x, v, kind, phase, len(x), 0.0, dl, np.array([1, 0]), np.array([0.0035, 1.0]), np.array([theta_c, np.inf]),
-        np.array([depth, 0.0]), np.array([rest, 0.0]), np.array([top]), np.array([theta]), held,
+        np.array([depth, 0.0]), np.array([rest, 0.0]), np.array([top]), np.array([theta]), held, stood,
     )  # fmt: skip
     return held
 
@@ -130,6 +131,17 @@ def test_below_the_threshold_the_bed_rests_and_moving_grains_keep_moving_until_s
     # grains above the surface (in the water) are free whatever their speed
     held = held_rows(x, v, kind, phase, theta=0.0, top=2 * DL)
     np.testing.assert_array_equal(held[:6], [1, 1, 0, 0, 0, 0])
+
+
+def test_a_grain_stood_still_when_it_was_held_in_this_step_and_the_last():
+    x, v, kind, phase = column(6, [0.5 * DL], 0.1)
+    held, stood = np.zeros(len(x), np.int8), np.full(len(x), 7, np.int8)
+    held_rows(x, v, kind, phase, theta=0.01, top=6 * DL, held=held, stood=stood)  # the first step: all held now
+    assert held[:6].all() and not stood.any()
+    v[4, 0] = 0.2  # grain 4 starts sliding: free from now on
+    held_rows(x, v, kind, phase, theta=0.01, top=6 * DL, held=held, stood=stood)
+    np.testing.assert_array_equal(stood[:6], [1, 1, 1, 1, 0, 1])
+    assert stood[6:].sum() == 0  # the water never stands still in this sense
 
 
 def test_the_bed_shear_conserves_the_momentum_of_the_pair():
@@ -242,7 +254,7 @@ def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
 
 
 def test_still_rows_need_the_particle_and_every_neighbour_at_rest_for_two_steps():
-    """A row is still when its particle and each neighbour is a wall/ghost row or a grain held in both steps."""
+    """A row is still when its particle and each neighbour stood still: wall rows always, grains as they say."""
     from ..helpers import neighbour_rows
 
     g = (np.arange(10) + 0.5) * DL
@@ -250,21 +262,18 @@ def test_still_rows_need_the_particle_and_every_neighbour_at_rest_for_two_steps(
     n = len(x)
     kind = np.full(n, Kind.SEDIMENT, np.int8)
     kind[x[:, 1] < DL] = Kind.WALL  # the bottom row is a wall
-    held = (kind == Kind.SEDIMENT).astype(np.int8)
-    held_before = held.copy()
-    moving = int(np.argmin(np.hypot(x[:, 0] - 0.5 * DL, x[:, 1] - 9.5 * DL)))  # a corner grain, not held
-    just_held = int(np.argmin(np.hypot(x[:, 0] - 9.5 * DL, x[:, 1] - 9.5 * DL)))  # held this step only
-    held[moving] = 0
-    held_before[moving] = 0
-    held_before[just_held] = 0
-    gate = int(np.argmin(np.hypot(x[:, 0] - 9.5 * DL, x[:, 1] - 0.5 * DL)))  # a gate row in the other corner
+    gate = int(np.argmin(np.hypot(x[:, 0] - 9.5 * DL, x[:, 1] - 0.5 * DL)))  # a gate row in one corner
     kind[gate] = Kind.GATE
+    stood = bm.stood_still_boundary(kind)
+    assert stood[kind == Kind.WALL].all() and stood[gate] == 0 and not stood[kind == Kind.SEDIMENT].any()
+    moving = int(np.argmin(np.hypot(x[:, 0] - 0.5 * DL, x[:, 1] - 9.5 * DL)))  # a grain that did not stand still
+    stood[(kind == Kind.SEDIMENT) & (np.arange(n) != moving)] = 1
     re = 3.1 * DL
     nbr, cnt = neighbour_rows(x, n, re)
     out = np.full(n, 7, np.int8)
-    bm.still_rows(kind, held, held_before, nbr, cnt, n, np.zeros(n, np.int8), out)
+    bm.still_rows(stood, nbr, cnt, n, out)
     near = lambda i: np.hypot(*(x - x[i]).T) < re  # noqa: E731 - the row of i and i itself
-    expect = ~(near(moving) | near(just_held) | near(gate))
+    expect = ~(near(moving) | near(gate))
     np.testing.assert_array_equal(out, expect.astype(np.int8))
     assert 0 < expect.sum() < n and out[kind == Kind.WALL].any()
 

@@ -216,7 +216,6 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
     """Shields number of each strip's bed surface, then hold the resting bed grains (model section 6, E1-E4);
     mark the rows that stood still through this step and the last (:func:`still_rows`)."""
     lat, g, er = prm.lattice, prm.grid, prm.erosion
-    copy_values(wk.held, wk.held_before, wk.held.shape[0])
     bin_strips(x, n_mat, g.lo0, lat.dl, wk.strip_start, wk.strip_order)
     bed_shields_number(
         x, v, kind, phase, lat.dl, er.erodes, er.submerged_weight, er.roughness, er.rho_w, wk.strip_start,
@@ -224,9 +223,9 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
     )  # fmt: skip
     hold_resting_bed(
         x, v, kind, phase, n_mat, g.lo0, lat.dl, er.erodes, er.grain_d, er.theta_c, er.mobile_depth, er.rest_speed,
-        wk.strip_bed_top, wk.strip_theta, wk.held,
+        wk.strip_bed_top, wk.strip_theta, wk.held, wk.stood,
     )  # fmt: skip
-    still_rows(kind, wk.held, wk.held_before, wk.nbr, wk.nbr_count, n_press, wk.stood, wk.still)
+    still_rows(wk.stood, wk.nbr, wk.nbr_count, n_press, wk.still)
 
 
 # --------------------------------------------------------------------------- 2-3. rheology

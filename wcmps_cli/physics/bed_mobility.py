@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit, prange
 
 from ..codes import Kind
@@ -130,7 +131,7 @@ def bed_shields_number(
 
 @njit(cache=True)
 def hold_resting_bed(
-    x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c, mobile_depth, rest_speed, top, theta, held
+    x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c, mobile_depth, rest_speed, top, theta, held, stood
 ):
     """Mark and stop the bed grains that rest (E3-E4): held[i] = 1 and u_i = 0, else held[i] = 0.
 
@@ -139,10 +140,14 @@ def hold_resting_bed(
     delta = mobile_depth[k] [m] (or 10 theta d where mobile_depth[k] <= 0), and otherwise held once
     slower than rest_speed[k] [m/s].  Particles above the surface (b <= 0: in the water) are free.
     top, theta : (n_strips,) from :func:`bed_shields_number`; lo0 [m] strip origin; dl [m] strip width.
+    stood : (n,) int8 out for i < n_mat: 1 for a grain held in this step and the last (held on entry), which has
+    neither moved nor had a velocity since the last step (:func:`still_rows`).
     """
     ns = top.shape[0]
     for i in range(n_mat):
+        was_held = held[i]
         held[i] = 0
+        stood[i] = 0
         k = phase[i]
         if kind[i] != Kind.SEDIMENT or erodes[k] == 0:
             continue
@@ -157,6 +162,7 @@ def hold_resting_bed(
                 continue
         if v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] < rest_speed[k] * rest_speed[k]:
             held[i] = 1
+            stood[i] = was_held
             v[i, 0] = 0.0
             v[i, 1] = 0.0
 
@@ -203,28 +209,17 @@ def hold_rows(held, acc, ax, ay, n_mat):
             acc[i, 1] = ay
 
 
-@njit(cache=True, inline="always")
-def stood_still(kind, held, held_before, j):
-    """True for a particle at the same place and at rest through this step and the last: a wall or ghost row, or
-    a grain held in both steps (E4; a held grain has u = 0 and does not move, :func:`hold_rows`).  Gate rows move."""
-    k = kind[j]
-    if k == Kind.WALL or k == Kind.GHOST:
-        return True
-    return held[j] != 0 and held_before[j] != 0
-
-
 @njit(cache=True, parallel=True)
-def still_rows(kind, held, held_before, nbr, nbr_count, n_dest, stood, out):
-    """out[i] = 1 where particle i and every particle of its neighbour row stood still (:func:`stood_still`), else 0.
+def still_rows(stood, nbr, nbr_count, n_dest, out):
+    """out[i] = 1 where particle i and every particle of its neighbour row stood still, else 0 (i < n_dest).
 
-    Such a row's sums over its neighbours of anything made of positions, velocities and phases (the number
-    density and <rho>, the gradient correction, the velocity gradient) are those of the last step, bit for bit,
-    as long as the row itself was not rebuilt in between: the caller checks that.  held, held_before : (n,) int8,
-    the held flags of this step and the last; stood : (n,) int8 work array (:func:`stood_still` of each
-    particle); out : (n,) int8 for i < n_dest.
+    stood : (n,) int8, 1 for a particle at the same place and at rest through this step and the last: a wall or
+    ghost row (set once, :func:`stood_still_boundary`), or a grain held in both steps (:func:`hold_resting_bed`;
+    a held grain has u = 0 and does not move, :func:`hold_rows`).  Gate rows move.  Such a row's sums over its
+    neighbours of anything made of positions, velocities and phases (the number density and <rho>, the gradient
+    correction, the velocity gradient) are those of the last step, bit for bit, as long as the row itself was not
+    rebuilt in between: the caller checks that.  out : (n,) int8.
     """
-    for j in prange(stood.shape[0]):
-        stood[j] = 1 if stood_still(kind, held, held_before, j) else 0
     for q in prange(n_dest):
         i = interleaved_row(q, n_dest)  # rows stored by kind: water rows end at once, bed rows scan their row
         still = stood[i] != 0
@@ -234,3 +229,8 @@ def still_rows(kind, held, held_before, nbr, nbr_count, n_dest, stood, out):
                     still = False
                     break
         out[i] = 1 if still else 0
+
+
+def stood_still_boundary(kind):
+    """The boundary part of the ``stood`` flags of :func:`still_rows`: 1 for wall and ghost rows, 0 for the rest."""
+    return ((kind == Kind.WALL) | (kind == Kind.GHOST)).astype(np.int8)
