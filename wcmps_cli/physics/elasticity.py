@@ -84,12 +84,10 @@ def gradient_correction(x, kind, nbr, nbr_count, n_dest, re, kernel, n0, dim, co
             dx = x[j, 0] - x[i, 0]
             dy = x[j, 1] - x[i, 1]
             r2 = dx * dx + dy * dy
-            w = weight_r2(r2, re, kernel)
-            if w > 0.0:
-                f = w / r2
-                mxx += dx * dx * f
-                mxy += dx * dy * f
-                myy += dy * dy * f
+            f = weight_r2(r2, re, kernel) / r2  # 0 beyond re: no branch (see the pressure gradient)
+            mxx += dx * dx * f
+            mxy += dx * dy * f
+            myy += dy * dy * f
         corr[i, 0], corr[i, 1], corr[i, 2] = _inverse_or_identity(c * mxx, c * mxy, c * myy)
 
 
@@ -203,7 +201,7 @@ def corrected_strain_rate_and_pressure(
             pw, ww = smoothing_pair(p, kind, phase, rho0, rho_i, j, dx, dy, gx, gy, w, hydrostatic)
             sp += pw
             sw += ww
-            if moving and w > 0.0 and not is_gate(kind[j]):
+            if moving and not is_gate(kind[j]):  # w = 0 beyond re adds nothing: no branch on it
                 f = w / r2
                 mxx += dx * dx * f
                 mxy += dx * dy * f
@@ -339,17 +337,15 @@ def add_elastic_stress_acceleration(
             dx = x[j, 0] - x[i, 0]
             dy = x[j, 1] - x[i, 1]
             r2 = dx * dx + dy * dy
-            w = weight_r2(r2, re, kernel)
-            if w > 0.0:
-                jxx, jxy, jyy = neighbour_stress(stress, kind, phase, shear_modulus, j)
-                f = w / r2
-                # raw gradients of s_xx, s_xy, s_yy (components x, y)
-                axx += (jxx - sxx) * dx * f
-                axy += (jxx - sxx) * dy * f
-                bxx += (jxy - sxy) * dx * f
-                bxy += (jxy - sxy) * dy * f
-                cyx += (jyy - syy) * dx * f
-                cyy += (jyy - syy) * dy * f
+            f = weight_r2(r2, re, kernel) / r2  # 0 beyond re: no branch
+            jxx, jxy, jyy = neighbour_stress(stress, kind, phase, shear_modulus, j)
+            # raw gradients of s_xx, s_xy, s_yy (components x, y)
+            axx += (jxx - sxx) * dx * f
+            axy += (jxx - sxx) * dy * f
+            bxx += (jxy - sxy) * dx * f
+            bxy += (jxy - sxy) * dy * f
+            cyx += (jyy - syy) * dx * f
+            cyy += (jyy - syy) * dy * f
         fx, fy = corrected_divergence(corr, i, axx, axy, bxx, bxy, cyx, cyy)
         s = c / rho0[phase[i]]
         acc[i, 0] += s * fx
@@ -430,7 +426,7 @@ def viscous_and_elastic_acceleration(
                 nij = 0.0 if free_slip else mi * inv_rho
             ax += (v[j, 0] - v[i, 0]) * nij * w
             ay += (v[j, 1] - v[i, 1]) * nij * w
-            if elastic_i and w > 0.0:
+            if elastic_i:  # w = 0 beyond re adds nothing: no branch on it
                 jxx, jxy, jyy = neighbour_stress(stress, kind, phase, shear_modulus, j)
                 f = w / r2
                 gxx += (jxx - sxx) * dx * f

@@ -135,17 +135,18 @@ def pressure_acceleration_multiphase(
             dx = x[j, 0] - x[i, 0]
             dy = x[j, 1] - x[i, 1]
             r2 = dx * dx + dy * dy
-            w = weight_r2(r2, re, kernel)
-            if w > 0.0:
-                w = w / r2
-                if use_min:
-                    phat = min(phat, p[j])
-                rho_j = rho0[phase[j]] if kind[j] < N_MATERIAL_KINDS else rho_i
-                f = 2.0 * (p[j] - pi) / (rho_i + rho_j) * w
-                gx += f * dx
-                gy += f * dy
-                ex += w * dx
-                ey += w * dy
+            # branch-free: a pair outside re (the list's skin) has w = 0 and adds nothing; once particles
+            # have mixed, a branch on it is a coin toss for the predictor
+            w = weight_r2(r2, re, kernel) / r2
+            pj = p[j]
+            if use_min:
+                phat = min(phat, pj if w > 0.0 else phat)
+            rho_j = rho0[phase[j]] if kind[j] < N_MATERIAL_KINDS else rho_i
+            f = 2.0 * (pj - pi) / (rho_i + rho_j) * w
+            gx += f * dx
+            gy += f * dy
+            ex += w * dx
+            ey += w * dy
         shift = (pi - phat) / rho_i
         out[i, 0] = -c * (gx + shift * ex)
         out[i, 1] = -c * (gy + shift * ey)

@@ -212,15 +212,13 @@ def velocity_gradient_sums(v, x, kind, nbr, nbr_count, i, re, kernel, free_slip)
         dx = x[j, 0] - x[i, 0]
         dy = x[j, 1] - x[i, 1]
         r2 = dx * dx + dy * dy
-        w = weight_r2(r2, re, kernel)
-        if w > 0.0:
-            f = w / r2
-            du = (v[j, 0] - v[i, 0]) * f
-            dv = (v[j, 1] - v[i, 1]) * f
-            gxx += du * dx
-            gxy += du * dy
-            gyx += dv * dx
-            gyy += dv * dy
+        f = weight_r2(r2, re, kernel) / r2  # 0 beyond re: no branch on it
+        du = (v[j, 0] - v[i, 0]) * f
+        dv = (v[j, 1] - v[i, 1]) * f
+        gxx += du * dx
+        gxy += du * dy
+        gyx += dv * dx
+        gyy += dv * dy
     return gxx, gxy, gyx, gyy
 
 
@@ -545,14 +543,13 @@ def stress_divergence_acceleration(
             dx = x[j, 0] - x[i, 0]
             dy = x[j, 1] - x[i, 1]
             r2 = dx * dx + dy * dy
-            w = weight_r2(r2, re, kernel)
-            if w > 0.0:
-                f = w / r2
-                fx += ((tau[j, 0] - tau[i, 0]) * dx + (tau[j, 1] - tau[i, 1]) * dy) * f
-                fy += ((tau[j, 1] - tau[i, 1]) * dx + (tau[j, 2] - tau[i, 2]) * dy) * f
-                if kind[j] < N_MATERIAL_KINDS and phase[j] == phase[i]:  # as in material_pair_viscosity
-                    lx += (v[j, 0] - v[i, 0]) * w
-                    ly += (v[j, 1] - v[i, 1]) * w
+            w = weight_r2(r2, re, kernel)  # 0 beyond re: no branch on it
+            f = w / r2
+            fx += ((tau[j, 0] - tau[i, 0]) * dx + (tau[j, 1] - tau[i, 1]) * dy) * f
+            fy += ((tau[j, 1] - tau[i, 1]) * dx + (tau[j, 2] - tau[i, 2]) * dy) * f
+            if kind[j] < N_MATERIAL_KINDS and phase[j] == phase[i]:  # as in material_pair_viscosity
+                lx += (v[j, 0] - v[i, 0]) * w
+                ly += (v[j, 1] - v[i, 1]) * w
         inv_rho = 1.0 / rho0[phase[i]]
         out[i, 0] = cg * fx * inv_rho + cl * lx
         out[i, 1] = cg * fy * inv_rho + cl * ly
