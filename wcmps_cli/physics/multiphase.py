@@ -84,9 +84,9 @@ def density_and_pressure_multiphase(
             dy = x[j, 1] - x[i, 1]
             w = weight_r2(dx * dx + dy * dy, re, kernel)
             s += w
-            if kind[j] < N_MATERIAL_KINDS:
-                sw += w
-                sr += rho0[phase[j]] * w
+            wm = w if kind[j] < N_MATERIAL_KINDS else 0.0  # a select, not a branch
+            sw += wm
+            sr += rho0[phase[j]] * wm
         nd[i] = s
         r = sr / sw if sw > 0.0 else rho0[phase[i]]
         rho_ref[i] = r
@@ -126,6 +126,7 @@ def pressure_acceleration_multiphase(
         pi = p[i]
         phat = pi
         rho_i = rho0[phase[i]]
+        own = 1.0 / rho_i  # 2 / (rho_i + rho_j) of a boundary neighbour, or of one of i's phase
         gx = 0.0
         gy = 0.0
         ex = 0.0
@@ -141,8 +142,9 @@ def pressure_acceleration_multiphase(
             pj = p[j]
             if use_min:
                 phat = min(phat, pj if w > 0.0 else phat)
-            rho_j = rho0[phase[j]] if kind[j] < N_MATERIAL_KINDS else rho_i
-            f = 2.0 * (pj - pi) / (rho_i + rho_j) * w
+            pj_phase = phase[j]
+            inv = own if kind[j] >= N_MATERIAL_KINDS or pj_phase == phase[i] else 2.0 / (rho_i + rho0[pj_phase])
+            f = (pj - pi) * inv * w
             gx += f * dx
             gy += f * dy
             ex += w * dx
