@@ -42,11 +42,10 @@ from .bed_mobility import skipped_held_row
 from .rheology import (
     clear_rate_row,
     is_gate,
-    material_pair_viscosity,
-    row_pair_viscosity,
     skips_rate,
     smoothing_pair,
     velocity_gradient_sums,
+    viscous_pair_sums,
 )
 
 
@@ -126,6 +125,50 @@ def corrected_strain_rate(
         _corrected_rates(i, gxx, gxy, gyx, gyy, c, corr, e_out, gdot_out, spin_out)
 
 
+@njit(cache=True, inline="always")
+def rate_and_pressure_sums(v, x, kind, phase, p, rho0, rho_i, gx, gy, hydrostatic, nbr, nbr_count, i, re, kernel,
+                           free_slip):  # fmt: skip
+    """The pair sums of :func:`corrected_strain_rate_and_pressure` over the row of i: the moment matrix M (xx, xy,
+    yy) [-], the raw velocity-gradient sums G (xx, xy, yx, yy) [1/s], and the smoothed-pressure sums
+    sum_j p_j W_ij [Pa] and sum_j W_ij [-] (:func:`smoothing_pair`).
+
+    Branch-free, so that the loop vectorises: a gate neighbour enters M and G with W = 0, a boundary one enters G
+    with 0 under free slip.
+    """
+    mxx = 0.0
+    mxy = 0.0
+    myy = 0.0
+    gxx = 0.0
+    gxy = 0.0
+    gyx = 0.0
+    gyy = 0.0
+    sp = 0.0
+    sw = 0.0
+    for k in range(nbr_count[i]):
+        j = nbr[i, k]
+        kj = kind[j]
+        dx = x[j, 0] - x[i, 0]
+        dy = x[j, 1] - x[i, 1]
+        r2 = dx * dx + dy * dy
+        w = weight_r2(r2, re, kernel)
+        pw, ww = smoothing_pair(p, kind, phase, rho0, rho_i, j, dx, dy, gx, gy, w, hydrostatic)
+        sp += pw
+        sw += ww
+        f = w / r2
+        f = 0.0 if is_gate(kj) else f
+        mxx += dx * dx * f
+        mxy += dx * dy * f
+        myy += dy * dy * f
+        fv = f if (kj < N_MATERIAL_KINDS) | (not free_slip) else 0.0
+        du = (v[j, 0] - v[i, 0]) * fv
+        dv = (v[j, 1] - v[i, 1]) * fv
+        gxx += du * dx
+        gxy += du * dy
+        gyx += dv * dx
+        gyy += dv * dy
+    return mxx, mxy, myy, gxx, gxy, gyx, gyy, sp, sw
+
+
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def corrected_strain_rate_and_pressure(
     v,
@@ -183,36 +226,11 @@ def corrected_strain_rate_and_pressure(
             continue
         moving = not (skip_still and still[i] != 0)
         rho_i = rho0[phase[i]]
-        mxx = 0.0
-        mxy = 0.0
-        myy = 0.0
-        gxx = 0.0
-        gxy = 0.0
-        gyx = 0.0
-        gyy = 0.0
-        sp = 0.0
-        sw = 0.0
-        for k in range(nbr_count[i]):
-            j = nbr[i, k]
-            dx = x[j, 0] - x[i, 0]
-            dy = x[j, 1] - x[i, 1]
-            r2 = dx * dx + dy * dy
-            w = weight_r2(r2, re, kernel)
-            pw, ww = smoothing_pair(p, kind, phase, rho0, rho_i, j, dx, dy, gx, gy, w, hydrostatic)
-            sp += pw
-            sw += ww
-            if moving and not is_gate(kind[j]):  # w = 0 beyond re adds nothing: no branch on it
-                f = w / r2
-                mxx += dx * dx * f
-                mxy += dx * dy * f
-                myy += dy * dy * f
-                if kind[j] < N_MATERIAL_KINDS or not free_slip:
-                    du = (v[j, 0] - v[i, 0]) * f
-                    dv = (v[j, 1] - v[i, 1]) * f
-                    gxx += du * dx
-                    gxy += du * dy
-                    gyx += dv * dx
-                    gyy += dv * dy
+        # A still row sums the rates too and drops them: one loop for every row, so that its p' is the same bit for
+        # bit whether the row reuses its rates or not (a restart reuses nothing in its first step).
+        mxx, mxy, myy, gxx, gxy, gyx, gyy, sp, sw = rate_and_pressure_sums(
+            v, x, kind, phase, p, rho0, rho_i, gx, gy, hydrostatic, nbr, nbr_count, i, re, kernel, free_slip
+        )
         if moving:
             corr[i, 0], corr[i, 1], corr[i, 2] = _inverse_or_identity(c * mxx, c * mxy, c * myy)
             _corrected_rates(i, gxx, gxy, gyx, gyy, c, corr, e_out, gdot_out, spin_out)
@@ -395,46 +413,21 @@ def viscous_and_elastic_acceleration(
         i = interleaved_row(q, n_mat)  # only the elastic rows sum the stress: spread them over the threads
         if skipped_held_row(held, skip_held, i, acc):
             continue
-        mi = mu[i]
         rho_i = rho0[phase[i]]
         inv_rho = 1.0 / rho_i
         elastic_i = shear_modulus[phase[i]] > 0.0
-        k_own = material_pair_viscosity(mi, mi, True, rho_i, nu_art, a, b, cc, sm)
-        sxx = stress[i, 0]
-        sxy = stress[i, 1]
-        syy = stress[i, 2]
-        ax = 0.0
-        ay = 0.0
-        gxx = 0.0  # raw gradients of s_xx, s_xy, s_yy (components x, y)
-        gxy = 0.0
-        hxx = 0.0
-        hxy = 0.0
-        kyx = 0.0
-        kyy = 0.0
-        for k in range(nbr_count[i]):
-            j = nbr[i, k]
-            if is_gate(kind[j]):
-                continue
-            dx = x[j, 0] - x[i, 0]
-            dy = x[j, 1] - x[i, 1]
-            r2 = dx * dx + dy * dy
-            w = weight_r2(r2, re, kernel)
-            material = kind[j] < N_MATERIAL_KINDS
-            if material:
-                nij = row_pair_viscosity(mi, mu[j], phase[j] == phase[i], k_own, rho_i, nu_art, a, b, cc, sm) * inv_rho
-            else:
-                nij = 0.0 if free_slip else mi * inv_rho
-            ax += (v[j, 0] - v[i, 0]) * nij * w
-            ay += (v[j, 1] - v[i, 1]) * nij * w
-            if elastic_i:  # w = 0 beyond re adds nothing: no branch on it
-                jxx, jxy, jyy = neighbour_stress(stress, kind, phase, shear_modulus, j)
-                f = w / r2
-                gxx += (jxx - sxx) * dx * f
-                gxy += (jxx - sxx) * dy * f
-                hxx += (jxy - sxy) * dx * f
-                hxy += (jxy - sxy) * dy * f
-                kyx += (jyy - syy) * dx * f
-                kyy += (jyy - syy) * dy * f
+        k_wall = 0.0 if free_slip else mu[i]  # a boundary neighbour counts with mu_j = mu_i (no-slip) or not at all
+        # one copy of the pair loop for each kind of row: a flag that is a constant inside the loop lets it vectorise
+        if elastic_i:
+            ax, ay, gxx, gxy, hxx, hxy, kyx, kyy = viscous_pair_sums(
+                v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, nu_art, k_wall, rho_i,
+                a, b, cc, sm, True,
+            )  # fmt: skip
+        else:
+            ax, ay, gxx, gxy, hxx, hxy, kyx, kyy = viscous_pair_sums(
+                v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, nu_art, k_wall, rho_i,
+                a, b, cc, sm, False,
+            )  # fmt: skip
         fx = 0.0
         fy = 0.0
         if elastic_i:

@@ -39,6 +39,7 @@ from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
 from .eos import GAMMA, tait_pressure
+from .pressure import kernel_min_pressure
 from .rheology import count_above
 
 
@@ -116,17 +117,18 @@ def pressure_acceleration_multiphase(
     overwrites them.
     """
     c = dim / n0
+    re2 = re * re
     use_min = form == PressureGradient.MIN
     for q in prange(n_mat):
         i = interleaved_row(q, n_mat)  # held (skipped) grain rows are stored together: spread them over the threads
         if skipped_held_row(held, skip_held, i, out):
             continue
-        # one pass: the p_min shift factors out of the sum, (p_i - p_hat)/rho_i sum_j e_j with
-        # e_j = r_ij W_ij / |r_ij|^2, so p_hat (the kernel's minimum) is found on the way
+        # the p_min shift factors out of the sum, (p_i - p_hat)/rho_i sum_j e_j with e_j = r_ij W_ij / |r_ij|^2
         pi = p[i]
-        phat = pi
+        phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2) if use_min else pi
         rho_i = rho0[phase[i]]
         own = 1.0 / rho_i  # 2 / (rho_i + rho_j) of a boundary neighbour, or of one of i's phase
+        ph_i = phase[i]
         gx = 0.0
         gy = 0.0
         ex = 0.0
@@ -136,15 +138,13 @@ def pressure_acceleration_multiphase(
             dx = x[j, 0] - x[i, 0]
             dy = x[j, 1] - x[i, 1]
             r2 = dx * dx + dy * dy
-            # branch-free: a pair outside re (the list's skin) has w = 0 and adds nothing; once particles
-            # have mixed, a branch on it is a coin toss for the predictor
+            # branch-free, so that the loop vectorises: a pair outside re (the list's skin) has w = 0 and adds
+            # nothing, and the cross-phase factor is computed for every pair and selected
             w = weight_r2(r2, re, kernel) / r2
-            pj = p[j]
-            if use_min:
-                phat = min(phat, pj if w > 0.0 else phat)
             pj_phase = phase[j]
-            inv = own if kind[j] >= N_MATERIAL_KINDS or pj_phase == phase[i] else 2.0 / (rho_i + rho0[pj_phase])
-            f = (pj - pi) * inv * w
+            cross = 2.0 / (rho_i + rho0[pj_phase])
+            inv = cross if (kind[j] < N_MATERIAL_KINDS) & (pj_phase != ph_i) else own
+            f = (p[j] - pi) * inv * w
             gx += f * dx
             gy += f * dy
             ex += w * dx

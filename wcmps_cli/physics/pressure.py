@@ -8,6 +8,23 @@ from ..codes import PressureGradient
 from ..operators.weights import PAIR_MATH, weight_r2
 
 
+@njit(cache=True, inline="always")
+def kernel_min_pressure(p, x, nbr, nbr_count, i, re2):
+    """p_hat_i = min(p_i, p_j for |r_ij|^2 < re2 [m^2]) [Pa]: the shift of Koshizuka's stable gradient (MIN form).
+
+    A loop of its own, so that the gradient's sums vectorise: a min reduction would not (it needs no-NaN math),
+    and it is written as one select because min() branches on NaN.
+    """
+    phat = p[i]
+    for k in range(nbr_count[i]):
+        j = nbr[i, k]
+        dx = x[j, 0] - x[i, 0]
+        dy = x[j, 1] - x[i, 1]
+        pj = p[j]
+        phat = pj if (pj < phat) & (dx * dx + dy * dy < re2) else phat  # one select (min() has NaN branches)
+    return phat
+
+
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, n0, dim, rho0, form, out):
     """a_i = -(1/rho_i) d/n0 sum_j (p_j - p_hat_i) r_ij/|r_ij|^2 W_ij  [m/s^2].
@@ -20,13 +37,7 @@ def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, n0, di
     c = dim / n0
     re2 = re * re
     for i in prange(n_mat):
-        phat = p[i]
-        if form == PressureGradient.MIN:
-            for k in range(nbr_count[i]):
-                j = nbr[i, k]
-                dx = x[j, 0] - x[i, 0]
-                dy = x[j, 1] - x[i, 1]
-                phat = min(phat, p[j] if dx * dx + dy * dy < re2 else phat)
+        phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2) if form == PressureGradient.MIN else p[i]
         gx = 0.0
         gy = 0.0
         for k in range(nbr_count[i]):

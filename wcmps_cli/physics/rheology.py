@@ -166,9 +166,9 @@ def interaction_viscosity(mi, mj, a, b, c, s):
     (a, b, c, s) = MEAN_COEFFICIENTS[:class:`~wcmps_cli.codes.ViscosityMean`] (model Eq. 21).
     """
     den = s * (mi + mj)
-    if den <= 0.0:
-        return 0.0
-    return (a * mi * mi + b * mi * mj + c * mj * mj) / den
+    pos = den > 0.0
+    q = (a * mi * mi + b * mi * mj + c * mj * mj) / (den if pos else 1.0)  # selects, not branches: loops vectorise
+    return q if pos else 0.0
 
 
 @njit(cache=True, inline="always")
@@ -184,13 +184,63 @@ def material_pair_viscosity(mi, mj, same_phase, rho_i, nu_art, a, b, c, s):
 
 
 @njit(cache=True, inline="always")
-def row_pair_viscosity(mi, mj, same_phase, k_own, rho_i, nu_art, a, b, c, s):
-    """:func:`material_pair_viscosity` of the pair (i, j), with k_own = its value for mu_j = mu_i in i's phase
-    (computed once per row): a pair of equal viscosities in one phase (water with water) takes it, bit for bit,
-    without the division of the mean [Pa s]."""
-    if same_phase and mj == mi:
-        return k_own
-    return material_pair_viscosity(mi, mj, same_phase, rho_i, nu_art, a, b, c, s)
+def viscous_pair_sums(
+    v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, nu_art, k_wall, rho_i, a, b, cc, sm,
+    elastic,
+):  # fmt: skip
+    """The pair sums of the direct viscous term (model Eq. 21) over the row of i: sum_j nu_ij (u_j - u_i) W_ij
+    [m^2/s^2] and, with ``elastic``, the raw gradients of the elastic stress s_xx, s_xy, s_yy (model S1c) [Pa/m^2]:
+    8 values (the last 6 are 0 without ``elastic``).
+
+    Branch-free, so that the loop vectorises: every choice is a select, a gate neighbour has W = 0, the pair
+    viscosity's division is done for every pair, and ``elastic`` is a literal at each call.  k_wall: mu_j of a
+    boundary neighbour [Pa s].
+    """
+    mi = mu[i]
+    ph_i = phase[i]
+    inv_rho = 1.0 / rho_i
+    sxx = stress[i, 0]
+    sxy = stress[i, 1]
+    syy = stress[i, 2]
+    ax = 0.0
+    ay = 0.0
+    gxx = 0.0  # raw gradients of s_xx, s_xy, s_yy (components x, y)
+    gxy = 0.0
+    hxx = 0.0
+    hxy = 0.0
+    kyx = 0.0
+    kyy = 0.0
+    for k in range(nbr_count[i]):
+        j = nbr[i, k]
+        kj = kind[j]
+        dx = x[j, 0] - x[i, 0]
+        dy = x[j, 1] - x[i, 1]
+        r2 = dx * dx + dy * dy
+        w = weight_r2(r2, re, kernel)
+        w = 0.0 if is_gate(kj) else w
+        material = kj < N_MATERIAL_KINDS
+        ph_j = phase[j]
+        k_mat = material_pair_viscosity(mi, mu[j], ph_j == ph_i, rho_i, nu_art, a, b, cc, sm)
+        nij = (k_mat if material else k_wall) * inv_rho
+        ax += (v[j, 0] - v[i, 0]) * nij * w
+        ay += (v[j, 1] - v[i, 1]) * nij * w
+        if elastic:
+            g_j = shear_modulus[ph_j]
+            s_xx = stress[j, 0]  # loaded whatever j is, so that the selects below need no branch
+            s_xy = stress[j, 1]
+            s_yy = stress[j, 2]
+            f = w / r2
+            carries = (not material) | (g_j > 0.0)  # a non-elastic material (water) contributes 0
+            jxx = s_xx if carries else 0.0
+            jxy = s_xy if carries else 0.0
+            jyy = s_yy if carries else 0.0
+            gxx += (jxx - sxx) * dx * f
+            gxy += (jxx - sxx) * dy * f
+            hxx += (jxy - sxy) * dx * f
+            hxy += (jxy - sxy) * dy * f
+            kyx += (jyy - syy) * dx * f
+            kyy += (jyy - syy) * dy * f
+    return ax, ay, gxx, gxy, hxx, hxy, kyx, kyy
 
 
 # --------------------------------------------------------------------------- particle loops
@@ -273,12 +323,12 @@ def smoothing_pair(p, kind, phase, rho0, rho_i, j, dx, dy, gx, gy, w, hydrostati
     a boundary row counts (0, 0): its pressure, set by the number density of a fixed lattice, is not the
     material's (beside a saturated bed at rest it is 30 % low, docs/numerics.md).
     """
-    if not hydrostatic:
-        return p[j] * w, w
-    if kind[j] >= N_MATERIAL_KINDS:
-        return 0.0, 0.0
-    rho_ij = 0.5 * (rho_i + rho0[phase[j]])
-    return (p[j] - rho_ij * (gx * dx + gy * dy)) * w, w
+    # arithmetic with 0/1 factors instead of branches, so that pair loops vectorise (exact: x * 1 = x, x - 0 = x)
+    shift = 1.0 if hydrostatic else 0.0
+    boundary = 0.0 if hydrostatic else 1.0
+    pj_at_i = p[j] - shift * (0.5 * (rho_i + rho0[phase[j]])) * (gx * dx + gy * dy)
+    ww = w * (1.0 if kind[j] < N_MATERIAL_KINDS else boundary)
+    return pj_at_i * ww, ww
 
 
 @njit(cache=True, parallel=True)
@@ -472,25 +522,11 @@ def viscous_acceleration_variable(
         i = interleaved_row(q, n_mat)
         if skipped_held_row(held, skip_held, i, out):
             continue
-        mi = mu[i]
         rho_i = rho0[phase[i]]
-        inv_rho = 1.0 / rho_i
-        k_own = material_pair_viscosity(mi, mi, True, rho_i, nu_art, a, b, cc, s)
-        ax = 0.0
-        ay = 0.0
-        for k in range(nbr_count[i]):
-            j = nbr[i, k]
-            if kind[j] < N_MATERIAL_KINDS:
-                nij = row_pair_viscosity(mi, mu[j], phase[j] == phase[i], k_own, rho_i, nu_art, a, b, cc, s) * inv_rho
-            elif free_slip or is_gate(kind[j]):
-                continue
-            else:
-                nij = mi * inv_rho
-            dx = x[j, 0] - x[i, 0]
-            dy = x[j, 1] - x[i, 1]
-            w = nij * weight_r2(dx * dx + dy * dy, re, kernel)
-            ax += (v[j, 0] - v[i, 0]) * w
-            ay += (v[j, 1] - v[i, 1]) * w
+        k_wall = 0.0 if free_slip else mu[i]  # a boundary neighbour counts with mu_j = mu_i (no-slip) or not at all
+        ax, ay, _, _, _, _, _, _ = viscous_pair_sums(
+            v, v, x, kind, phase, mu, rho0, nbr, nbr_count, i, re, kernel, nu_art, k_wall, rho_i, a, b, cc, s, False
+        )  # v and rho0 stand in for the stress and the shear moduli, which a non-elastic sum never reads
         out[i, 0] = c * ax
         out[i, 1] = c * ay
 
