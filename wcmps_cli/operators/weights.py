@@ -34,6 +34,14 @@ def weight_r2(r2, re, kernel):
     return weight(math.sqrt(r2), re, kernel)
 
 
+def weight_of_distances(r: np.ndarray, re: float, kernel: int) -> np.ndarray:
+    """:func:`weight` of an array of distances r > 0 [m], in numpy (no compiled call per element)."""
+    if kernel == Kernel.CUBIC:
+        q = np.maximum(1.0 - r / re, 0.0)
+        return q * q * q
+    return np.maximum(re / r - 1.0, 0.0)
+
+
 def lattice_constants(dl: float, re: float, kernel: int, dim: int = 2) -> tuple[float, float]:
     """n0 (Eq. 6) and lambda (Eq. 12) of a particle inside a full square lattice.
 
@@ -47,7 +55,7 @@ def lattice_constants(dl: float, re: float, kernel: int, dim: int = 2) -> tuple[
     grid = np.stack(np.meshgrid(*([ax] * dim)), axis=-1).reshape(-1, dim)
     r = np.sqrt((grid**2).sum(axis=1))
     r = r[r > 0]  # j != i
-    w = np.array([weight(ri, re, kernel) for ri in r])
+    w = weight_of_distances(r, re, kernel)
     n0 = float(w.sum())
     lam = float((r**2 * w).sum() / n0)
     return n0, lam
