@@ -28,6 +28,7 @@ from .config.models import Case
 from .geometry.scene import build_scene, estimate_counts
 from .integrator import stepper
 from .integrator.plan import StepPlan, as_codes, build_plan, describe
+from .neighbours.cell_list import material_cell_order
 from .state import ParticleState
 
 # Typical throughput on 2 cores, for run-time estimates (see scripts/bench_throughput.py) [particle-steps/s].
@@ -284,9 +285,12 @@ class Simulation:
         clock = self.clock.as_array()
         budget = 20  # steps per call, adapted to ~0.5 s of wall time
         self._fire_due()
+        reorder = self.case.numerics.reorder_interval
         while clock[0] < t_final and (max_steps is None or self.clock.step < max_steps):
             t_stop = min([t_final] + [s.next_time(clock[0]) for s in self.schedules])
             n_steps = budget if max_steps is None else min(budget, max_steps - self.clock.step)
+            if reorder:  # a call ends on each multiple of the interval, whatever the wall-clock budget
+                n_steps = min(n_steps, reorder - self.clock.step % reorder)
             w0 = time.perf_counter()
             step0 = int(clock[2])
             status = self._advance(clock, t_stop, n_steps)
@@ -305,6 +309,8 @@ class Simulation:
                 self._remove_gate()
             elif Status(status).is_guard:
                 raise SimulationError(status, self.diagnose(status))
+            if reorder and taken and self.clock.step % reorder == 0:
+                self._reorder()  # before the schedules: a checkpoint taken now holds the new order
             self._fire_due()
             for w in self.wall_schedules:
                 w.poll(self)
@@ -338,6 +344,18 @@ class Simulation:
         self.plan = build_plan(self.case, self.state, self.prm)
         self._reallocate(self.wk.nbr.shape[1])
         self.event(f"gate cleared the material at t = {self.clock.t:.4f} s; {int(gate.sum())} gate particles removed")
+
+    def _reorder(self) -> None:
+        """Store the material particles in the order of the neighbour cells that hold them
+        (:func:`~wcmps_cli.neighbours.cell_list.material_cell_order`; ``numerics.reorder_interval``).
+
+        Like a restart from a snapshot taken now: new buffers, rows rebuilt at the next step.  The step depends
+        only on the state, so a run continued from a checkpoint reorders at the same steps and stays exact.
+        """
+        g = self.prm.grid
+        s = self.state
+        self.state = s.take(material_cell_order(s.x, s.n_material, s.kind, g.lo0, g.lo1, g.cell, g.nx, g.ny))
+        self._reallocate(self.wk.nbr.shape[1])
 
     def event(self, msg: str) -> None:
         self.events.append(f"t = {self.clock.t:.6f} s, step {self.clock.step}: {msg}")

@@ -73,6 +73,10 @@ class ParticleState:
         """A new state holding the particles where ``mask`` is true (order kept)."""
         return ParticleState(*(np.ascontiguousarray(getattr(self, f)[mask]) for f in self.FIELDS))
 
+    def take(self, order: np.ndarray) -> ParticleState:
+        """A new state holding the particles in ``order`` (a permutation of 0..n-1 that keeps the kinds sorted)."""
+        return ParticleState(*(np.ascontiguousarray(getattr(self, f)[order]) for f in self.FIELDS))
+
     def check_sorted(self) -> None:
         if np.any(np.diff(self.kind) < 0):
             raise ValueError("particles must be stored sorted by kind")

@@ -73,6 +73,32 @@ def test_restart_is_bit_identical(tmp_path, with_case):
     assert json.dumps(second.health.metrics(), sort_keys=True) == json.dumps(direct.health.metrics(), sort_keys=True)
 
 
+def test_a_reordered_run_restarts_exactly_and_differs_from_the_plain_one_by_round_off(tmp_path):
+    """numerics.reorder_interval: a run that stores its particles again in cell order every 7 steps, checkpointed
+    between two reorders and continued, repeats the direct run to the bit; against a run that never reorders,
+    each particle (by id) ends within round-off of where it would have been."""
+    case = coarse_case(f"numerics.end_time={T_END}", "numerics.reorder_interval=7")
+    direct = Run(case)
+    _with_checkpoints(direct, tmp_path / "direct")  # a checkpoint makes the run rebuild its rows, as the restart does
+    direct.run()
+    assert not np.all(np.diff(direct.sim.state.pid) > 0)  # it did reorder
+    first = Run(case)
+    _with_checkpoints(first, tmp_path / "split")
+    first.run(until=T_MID)
+    assert first.sim.clock.step % 7 != 0  # the checkpoint falls between two reorders
+    second = Run(None, checkpoint=read_checkpoint(list_checkpoints(tmp_path / "split")[-1]))
+    second.run()
+    for name in ("x", "v", "p", "kind", "pid"):
+        assert np.array_equal(getattr(second.sim.state, name), getattr(direct.sim.state, name)), name
+
+    plain = Run(coarse_case(f"numerics.end_time={T_END}", "numerics.reorder_interval=0"))
+    plain.run()
+    a, b = direct.sim.state, plain.sim.state
+    ia, ib = np.argsort(a.pid), np.argsort(b.pid)
+    assert np.array_equal(a.pid[ia], b.pid[ib])
+    assert np.max(np.abs(a.x[ia] - b.x[ib])) < 1e-9 * case.numerics.dl / 1e-3
+
+
 def test_snapshot_continues_bit_identically_in_memory():
     """Simulation.snapshot / from_snapshot without a file: the copy and the original, both continued, agree
     bit for bit (the snapshot makes the original rebuild its neighbour rows, as the copy does)."""

@@ -21,7 +21,9 @@ FIELDS = {"velocity", "pressure", "density", "kind", "phase", "pid"}
 @pytest.mark.slow
 def test_pvd_lists_every_frame_with_its_time(tmp_path, water_run_args):
     out = tmp_path / "run"
-    r = run_cli(*water_run_args(out, "numerics.end_time=0.03", "output.frame_interval=0.01"))
+    # reordered every 5 steps: the frames still list the particles by id
+    args = ("numerics.end_time=0.03", "output.frame_interval=0.01", "numerics.reorder_interval=5")
+    r = run_cli(*water_run_args(out, *args))
     assert r.returncode == 0, r.stderr
     pvd = out / "frames" / "frames.pvd"
     assert ET.parse(pvd).getroot().get("type") == "Collection"
@@ -34,7 +36,7 @@ def test_pvd_lists_every_frame_with_its_time(tmp_path, water_run_args):
         mesh = meshio.read(path)
         assert mesh.points.shape == (n, 3) and np.all(mesh.points[:, 2] == 0.0)
         assert set(mesh.point_data) == FIELDS
-        assert np.array_equal(np.sort(mesh.point_data["pid"]), np.arange(n))
+        assert np.array_equal(mesh.point_data["pid"], np.arange(n))
         assert mesh.point_data["velocity"].shape == (n, 3)
         assert np.all(np.isfinite(mesh.point_data["pressure"]))
         rho = mesh.point_data["density"]

@@ -124,3 +124,24 @@ def test_params_lattice_constants_are_the_kernels():
         assert prm.lattice.kernel == int(Kernel[kernel.upper()])
         n0, lam = lattice_constants(prm.lattice.dl, prm.lattice.re, prm.lattice.kernel)
         assert (prm.lattice.n0, prm.lattice.lam) == (n0, lam)
+
+
+def test_material_cell_order_sorts_each_material_kind_by_cell_and_leaves_the_boundaries():
+    """The reorder permutation (numerics.reorder_interval): a permutation, kinds still sorted, boundary rows in
+    place, and within the fluid and within the sediment the cells of the neighbour grid in increasing order."""
+    from wcmps_cli.neighbours.cell_list import material_cell_order
+
+    rng = np.random.default_rng(3)
+    n_fluid, n_sed, n_wall = 300, 200, 50
+    x = rng.uniform([0.0, 0.0], [2.0, 0.5], (n_fluid + n_sed + n_wall, 2))
+    kind = np.array([Kind.FLUID] * n_fluid + [Kind.SEDIMENT] * n_sed + [Kind.WALL] * n_wall, np.int8)
+    lo0, lo1, cell, nx, ny = 0.0, 0.0, 0.05, 40, 10
+    order = material_cell_order(x, n_fluid + n_sed, kind, lo0, lo1, cell, nx, ny)
+    assert np.array_equal(np.sort(order), np.arange(kind.size))
+    assert np.array_equal(kind[order], kind)
+    assert np.array_equal(order[n_fluid + n_sed :], np.arange(n_fluid + n_sed, kind.size))
+    y = x[order]
+    cid = np.floor(y[:, 0] / cell).astype(int) * ny + np.floor(y[:, 1] / cell).astype(int)  # x the longer axis
+    for lo, hi in ((0, n_fluid), (n_fluid, n_fluid + n_sed)):
+        assert np.all(np.diff(cid[lo:hi]) >= 0)
+    assert not np.all(np.diff(cid[:n_fluid]) == np.diff(np.floor(x[:n_fluid, 0] / cell) * ny))  # it did move some

@@ -477,6 +477,13 @@ class Numerics(Strict):
     neighbour_skin: float = Field(
         0.3, ge=0.0, le=2.0, description="Verlet skin of the neighbour list in units of dl [-]"
     )
+    reorder_interval: int = Field(
+        200,
+        ge=0,
+        description="every this many steps the material particles are stored again in the order of the neighbour "
+        "cells that hold them, so that neighbours lie close in memory (0: never); results change by round-off only, "
+        "restarts stay exact and frames are written in particle-id order",
+    )
     gravity_ramp: float = Field(
         0.0, ge=0.0, description="gravity is ramped smoothly from 0 over this time [s] (settling runs only)"
     )

@@ -113,10 +113,15 @@ def erosion_fields(held: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def write_frame(path: Path, x: np.ndarray, fields: Mapping[str, np.ndarray]) -> Path:
-    """Write particles at ``x`` (n, 2) [m] with ``fields`` as a compressed binary VTU file, atomically.
+    """Write particles at ``x`` (n, 2) [m] with ``fields`` as a compressed binary VTU file, atomically; with a
+    ``pid`` field, in the order of the particle ids.
 
     Values are stored as float32 / int32 (see :func:`_frame_dtype`).
     """
+    if "pid" in fields:  # in particle-id order, whatever the storage order (numerics.reorder_interval)
+        order = np.argsort(fields["pid"], kind="stable")
+        x = x[order]
+        fields = {k: np.asarray(v)[order] for k, v in fields.items()}
     n = x.shape[0]
     points = np.zeros((n, 3), np.float32)
     points[:, :2] = x

@@ -101,3 +101,21 @@ def brute_force_neighbours(x: np.ndarray, n_dest: int, r_list: float) -> list[se
         js.discard(i)
         out.append(js)
     return out
+
+
+def material_cell_order(x: np.ndarray, n_material: int, kind: np.ndarray, lo0, lo1, cell, nx, ny) -> np.ndarray:
+    """A permutation of the particles that stores each material kind's particles in cell order.
+
+    Boundary rows keep their places (their order is fixed by the scene, and the ghosts' mirror rows point at
+    them); within the fluid and within the sediment, particles are sorted (stably) by the cell of the neighbour
+    grid that holds them, the longer axis of the grid varying slowest, so that a particle's neighbours lie close
+    to it in memory.  The kinds stay sorted.  x : (n, 2) [m]; grid as in :func:`bin_particles`.
+    """
+    order = np.arange(x.shape[0])
+    m = x[:n_material]
+    cx = np.clip(((m[:, 0] - lo0) / cell).astype(np.int64), 0, nx - 1)
+    cy = np.clip(((m[:, 1] - lo1) / cell).astype(np.int64), 0, ny - 1)
+    cid = cx * ny + cy if nx >= ny else cy * nx + cx
+    key = np.lexsort((cid, kind[:n_material]))  # by kind, then by cell; ties keep their order
+    order[:n_material] = key
+    return order
