@@ -3,6 +3,11 @@
 
     python scripts/bench_scale.py                                   # ~1,000,000-particle water dam break, 200 steps
     python scripts/bench_scale.py --case cases/erosional_dambreak_fraccarollo2002.yaml --dl 0.0011 --steps 200
+    python scripts/bench_scale.py --steps 150 --shuffle --set numerics.reorder_interval=0   # memory order at its worst
+
+--shuffle stores the material particles in random order before the first step (what a flow that has mixed
+looks like in memory, at its worst), to measure what the storage order costs and what the periodic reorder
+(numerics.reorder_interval) wins back.
 
 Prints the scene build time, the compile/cache-load time, the steps' wall time, ms per step, particle-steps per
 second (all particles, and material only), the peak resident memory and its share per particle; the last line
@@ -17,6 +22,7 @@ import resource
 import time
 
 import numba
+import numpy as np
 
 from wcmps_cli.config import load_case
 from wcmps_cli.runner import Run
@@ -28,6 +34,7 @@ def main() -> None:
     ap.add_argument("--dl", type=float, default=0.000206, help="spacing [m] (default: ~1e6 water particles)")
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
+    ap.add_argument("--shuffle", action="store_true", help="store the material particles in random order first")
     args = ap.parse_args()
     case = load_case(
         args.case,
@@ -35,6 +42,11 @@ def main() -> None:
     )
     w0 = time.perf_counter()
     run = Run(case)
+    if args.shuffle:
+        s = run.sim.state
+        order = np.arange(s.n)
+        order[: s.n_material] = np.random.default_rng(0).permutation(s.n_material)
+        run.sim.replace_state(s.take(order))
     setup = time.perf_counter() - w0
     run.run()
     sim = run.sim
@@ -55,6 +67,7 @@ def main() -> None:
         "material_particle_steps_per_second": sim.state.n_material * steps / wall,
         "peak_rss_bytes": peak,
         "bytes_per_particle": peak / n,
+        "shuffled": args.shuffle,
     }
     print(
         f"{case.name}: {n:,d} particles ({sim.state.n_material:,d} material), {steps} steps, "

@@ -118,7 +118,7 @@ def main() -> None:
     setup = time.perf_counter() - w0
     builds0 = int(sim.wk.builds[0])
     run.run()
-    builds = int(sim.wk.builds[0]) - builds0  # neighbour rebuilds (a gate removal restarts the count: a lower bound)
+    builds = int(sim.wk.builds[0]) - builds0  # neighbour rebuilds
     n = sim.state.n
     steps = sim.clock.step - (ck.step if ck is not None else 0)
     wall = sim.wall_seconds

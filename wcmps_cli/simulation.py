@@ -329,9 +329,11 @@ class Simulation:
             )
 
     def _reallocate(self, capacity: int) -> None:
+        builds = int(self.wk.builds[0])
         self.wk = workspace.allocate(
             self.state, self.prm, self.plan, capacity, dt_stats=self.wk.dt_stats, cg_stats=self.wk.cg_stats
         )
+        self.wk.builds[0] = builds  # the count of neighbour builds goes on (a step reuses sums only within a call)
 
     def _grow_neighbours(self) -> None:
         cap = int(self.wk.nbr.shape[1] * 1.5) + 1
@@ -354,7 +356,12 @@ class Simulation:
         """
         g = self.prm.grid
         s = self.state
-        self.state = s.take(material_cell_order(s.x, s.n_material, s.kind, g.lo0, g.lo1, g.cell, g.nx, g.ny))
+        self.replace_state(s.take(material_cell_order(s.x, s.n_material, s.kind, g.lo0, g.lo1, g.cell, g.nx, g.ny)))
+
+    def replace_state(self, state: ParticleState) -> None:
+        """Continue from ``state``: the same particles in another storage order (kinds sorted), new buffers."""
+        state.check_sorted()
+        self.state = state
         self._reallocate(self.wk.nbr.shape[1])
 
     def event(self, msg: str) -> None:

@@ -140,7 +140,7 @@ def bed_shields_number(
         theta[s] = th
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def hold_resting_bed(
     x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c, mobile_depth, rest_speed, top, theta, held, stood
 ):
@@ -155,7 +155,7 @@ def hold_resting_bed(
     neither moved nor had a velocity since the last step (:func:`still_rows`).
     """
     ns = top.shape[0]
-    for i in range(n_mat):
+    for i in prange(n_mat):  # each particle on its own
         was_held = held[i]
         held[i] = 0
         stood[i] = 0
