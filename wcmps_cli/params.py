@@ -166,6 +166,7 @@ class Implicit(NamedTuple):
     tolerance: float  # relative residual [-]
     max_iterations: int
     theta: float  # weight of the new velocity: 1 backward Euler, 1/2 Crank-Nicolson [-]
+    warm_start: bool  # start the CG from the last step's viscous acceleration
 
 
 class Params(NamedTuple):
@@ -299,6 +300,7 @@ def from_case(case: Case) -> Params:
             tolerance=num.implicit_solver.tolerance,
             max_iterations=num.implicit_solver.max_iterations,
             theta=num.implicit_solver.theta,
+            warm_start=num.implicit_solver.warm_start,
         ),
     )
 

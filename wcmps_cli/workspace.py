@@ -78,6 +78,8 @@ class Workspace(NamedTuple):
     cg_p: np.ndarray  # search direction
     cg_q: np.ndarray  # A p
     cg_stats: np.ndarray  # float64[4] (codes.CgStat)
+    cg_a_last: np.ndarray  # (n_material, 2) a_visc of the last implicit solve, the next solve's warm start [m/s^2]
+    cg_warm: np.ndarray  # bool[1]: cg_a_last holds the last step's (cleared with the rows: request_rebuild)
     # multiphase (plan.multiphase): length n, else 0
     rho_ref: np.ndarray  # (n,) smoothed density <rho> of the EOS [kg/m^3]
 
@@ -156,6 +158,8 @@ def allocate(
         cg_p=np.zeros((ni, 2)),
         cg_q=np.zeros((ni, 2)),
         cg_stats=np.zeros(4) if cg_stats is None else cg_stats,
+        cg_a_last=np.zeros((ni, 2)),
+        cg_warm=np.zeros(1, np.bool_),
         rho_ref=np.zeros(n if plan.multiphase else 0),
     )
 
@@ -178,7 +182,7 @@ def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None)
     if plan.grain_share:
         extra += 8
     if plan.viscous == ViscousTerm.IMPLICIT:
-        extra += 8 * cap + 8 + 6 * 16  # coefficients, diagonal, six CG vectors
+        extra += 8 * cap + 8 + 7 * 16  # coefficients, diagonal, six CG vectors, the warm start
     if plan.multiphase:
         extra += 8  # rho_ref
     if plan.erosion:
@@ -191,9 +195,11 @@ def request_rebuild(wk: Workspace) -> None:
 
     A run restored from a checkpoint starts with fresh rows; asking for the same
     rebuild at the moment a checkpoint is taken keeps the original run and its
-    continuation bit-identical (the rows' order decides the summation order).
+    continuation bit-identical (the rows' order decides the summation order).  For the
+    same reason the next implicit viscous solve starts without the last one's answer.
     """
     wk.rebuild[0] = True
+    wk.cg_warm[0] = False  # and start the implicit solve cold, as the restored run does
 
 
 def ghost_mirrors(state: ParticleState) -> np.ndarray:

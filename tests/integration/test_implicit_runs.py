@@ -9,7 +9,7 @@ import pytest
 from wcmps_cli.config import load_case
 from wcmps_cli.simulation import Simulation
 
-from ..helpers import POISEUILLE
+from ..helpers import CASES, POISEUILLE
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -154,3 +154,40 @@ def test_unconverged_solves_are_counted_and_logged():
     cg = sim.summary()["implicit_solver"]
     assert cg["unconverged_solves"] == 5 and cg["max_cg_iterations"] == 1
     assert any("max_iterations = 1" in e for e in sim.events)
+
+
+def test_the_warm_start_saves_cg_iterations_and_keeps_a_restart_exact():
+    """numerics.implicit_solver.warm_start: the CG starts from the last step's viscous acceleration, so it needs
+    fewer iterations for the same answer (within the solver tolerance); a snapshot makes the next solve start cold,
+    as the restored run does, so the continuation repeats the run to the bit."""
+    from wcmps_cli.codes import CgStat
+
+    def case(warm: bool, t_end: float = 0.04):
+        return load_case(
+            CASES / "granular_collapse_lajeunesse2005.yaml",
+            [
+                "numerics.dl=0.005",
+                "numerics.viscous_integration=implicit",
+                f"numerics.implicit_solver.warm_start={warm}",
+                f"numerics.end_time={t_end}",
+                "output.frame_interval=null",
+                "analysis=null",
+            ],
+        )
+
+    warm, cold = Simulation(case(True)), Simulation(case(False))
+    warm.run()
+    cold.run()
+    mean = [s.wk.cg_stats[CgStat.ITERATIONS] / s.wk.cg_stats[CgStat.SOLVES] for s in (warm, cold)]
+    assert mean[0] < 0.9 * mean[1]
+    assert np.max(np.abs(warm.state.x - cold.state.x)) < 1e-6 * 0.005
+
+    direct, split = Simulation(case(True)), Simulation(case(True))
+    direct.run(until=0.02)
+    direct.snapshot()  # the checkpoint moment: rows rebuilt, the solve started cold at the next step
+    direct.run()
+    split.run(until=0.02)
+    resumed = Simulation.from_snapshot(split.snapshot())
+    resumed.run()
+    for name in ("x", "v", "p"):
+        np.testing.assert_array_equal(getattr(resumed.state, name), getattr(direct.state, name), err_msg=name)

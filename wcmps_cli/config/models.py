@@ -418,6 +418,11 @@ class ImplicitSolver(Strict):
         description="weight of the new velocity in the viscous step: 1 backward Euler (first order in dt, damps "
         "every mode), 0.5 Crank-Nicolson (second order, stiff modes undamped) [-]",
     )
+    warm_start: bool = Field(
+        True,
+        description="start the CG from the prediction with the last step's viscous acceleration instead of the "
+        "inviscid one (a checkpoint makes the next solve start cold, as the restored run does)",
+    )
 
 
 class Numerics(Strict):

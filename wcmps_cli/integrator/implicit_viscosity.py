@@ -235,11 +235,13 @@ def _implied_acceleration(u, v, gx, gy, dt, n_mat, acc):
 
 
 @njit(cache=True, parallel=True)
-def _initial_guess(v, gx, gy, dt, n_mat, u):
-    """u = u^m + dt g (the inviscid prediction)."""
+def _initial_guess(v, gx, gy, dt, n_mat, a_last, warm, u):
+    """u = u^m + dt (g + a_last): the prediction with the last step's viscous acceleration a_last [m/s^2] if
+    ``warm`` (a warm start: a_visc changes little from one step to the next), else the inviscid one."""
+    c = 1.0 if warm else 0.0
     for i in prange(n_mat):
-        u[i, 0] = v[i, 0] + dt * gx
-        u[i, 1] = v[i, 1] + dt * gy
+        u[i, 0] = v[i, 0] + dt * (gx + c * a_last[i, 0])
+        u[i, 1] = v[i, 1] + dt * (gy + c * a_last[i, 1])
 
 
 @njit(cache=True, inline="always")  # takes wk and prm: inlined (stepper module note)
@@ -255,7 +257,7 @@ def implicit_viscous_acceleration(v, x, kind, phase, wk, prm, free_slip, n_mat, 
         v, x, kind, phase, wk.mu_eff, prm.eos.rho0, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n0, lat.lam,
         lat.dim, visc.nu_art, free_slip, visc.mean, dt, prm.implicit.theta, gx, gy, wk.cg_coef, wk.cg_diag, wk.cg_b,
     )  # fmt: skip
-    _initial_guess(v, gx, gy, dt, n_mat, wk.cg_u)
+    _initial_guess(v, gx, gy, dt, n_mat, wk.cg_a_last, prm.implicit.warm_start and wk.cg_warm[0], wk.cg_u)
     iters, converged = pcg_solve(
         wk.cg_diag, wk.cg_coef, wk.nbr, wk.nbr_count, n_mat, wk.cg_b, wk.cg_u, prm.implicit.tolerance,
         prm.implicit.max_iterations, wk.cg_r, wk.cg_z, wk.cg_p, wk.cg_q,
@@ -267,3 +269,5 @@ def implicit_viscous_acceleration(v, x, kind, phase, wk, prm, free_slip, n_mat, 
     if not converged:
         st[CgStat.UNCONVERGED] += 1.0
     _implied_acceleration(wk.cg_u, v, gx, gy, dt, n_mat, wk.acc)
+    copy_points(wk.acc, wk.cg_a_last, n_mat)
+    wk.cg_warm[0] = True
