@@ -144,4 +144,4 @@ def test_material_cell_order_sorts_each_material_kind_by_cell_and_leaves_the_bou
     cid = np.floor(y[:, 0] / cell).astype(int) * ny + np.floor(y[:, 1] / cell).astype(int)  # x the longer axis
     for lo, hi in ((0, n_fluid), (n_fluid, n_fluid + n_sed)):
         assert np.all(np.diff(cid[lo:hi]) >= 0)
-    assert not np.all(np.diff(cid[:n_fluid]) == np.diff(np.floor(x[:n_fluid, 0] / cell) * ny))  # it did move some
+    assert not np.array_equal(order[:n_fluid], np.arange(n_fluid))  # the random fluid did move
