@@ -96,7 +96,8 @@ def test_a_reordered_run_restarts_exactly_and_differs_from_the_plain_one_by_roun
     a, b = direct.sim.state, plain.sim.state
     ia, ib = np.argsort(a.pid), np.argsort(b.pid)
     assert np.array_equal(a.pid[ia], b.pid[ib])
-    assert np.max(np.abs(a.x[ia] - b.x[ib])) < 1e-9 * case.numerics.dl / 1e-3
+    # another summation order: round-off (~1e-16 dl a step) grown over the run's few hundred steps, far below dl
+    assert np.max(np.abs(a.x[ia] - b.x[ib])) < 1e-6 * case.numerics.dl
 
 
 def test_snapshot_continues_bit_identically_in_memory():

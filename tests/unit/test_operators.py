@@ -117,6 +117,16 @@ def test_lambda_matches_its_definition():
     assert DL**2 < lam < (3.1 * DL) ** 2
 
 
+@pytest.mark.parametrize("kernel", [Kernel.CUBIC, Kernel.KOSHIZUKA])
+def test_the_numpy_weight_is_the_compiled_one(kernel):
+    """lattice_constants take W from weight_of_distances (numpy); the pair loops from weight: the same numbers."""
+    from wcmps_cli.operators.weights import weight, weight_of_distances
+
+    re = 3.1 * DL
+    r = np.linspace(0.05 * DL, 1.2 * re, 2001)
+    assert np.array_equal(weight_of_distances(r, re, int(kernel)), [weight(q, re, int(kernel)) for q in r])
+
+
 def test_params_lattice_constants_are_the_kernels():
     """Params derive n0 and lambda with the case's kernel (the int code), nothing else."""
     for kernel in ("cubic", "koshizuka"):

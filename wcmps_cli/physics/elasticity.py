@@ -42,6 +42,7 @@ from .bed_mobility import skipped_held_row
 from .rheology import (
     clear_rate_row,
     is_gate,
+    neighbour_stress,
     skips_rate,
     smoothing_pair,
     velocity_gradient_sums,
@@ -301,14 +302,6 @@ def grain_load_share(p_eff, kind, phase, grain_share, n_dest, share):
             share[i] = min(p_eff[i] / total, 1.0)
         else:
             share[i] = 1.0
-
-
-@njit(cache=True, inline="always")
-def neighbour_stress(stress, kind, phase, shear_modulus, j):
-    """The stress neighbour j contributes to div s [Pa]: its own, or 0 for a non-elastic material (water)."""
-    if kind[j] < N_MATERIAL_KINDS and shear_modulus[phase[j]] <= 0.0:
-        return 0.0, 0.0, 0.0
-    return stress[j, 0], stress[j, 1], stress[j, 2]
 
 
 @njit(cache=True, inline="always")

@@ -184,6 +184,19 @@ def material_pair_viscosity(mi, mj, same_phase, rho_i, nu_art, a, b, c, s):
 
 
 @njit(cache=True, inline="always")
+def neighbour_stress(stress, kind, phase, shear_modulus, j):
+    """The elastic stress neighbour j contributes to div s [Pa]: its own, or 0 for a non-elastic material (water).
+
+    Loads and selects, no branch, so that pair loops vectorise.  stress : (n, 3); shear_modulus : (n_phases,) [Pa].
+    """
+    carries = (kind[j] >= N_MATERIAL_KINDS) | (shear_modulus[phase[j]] > 0.0)
+    s_xx = stress[j, 0]
+    s_xy = stress[j, 1]
+    s_yy = stress[j, 2]
+    return (s_xx if carries else 0.0), (s_xy if carries else 0.0), (s_yy if carries else 0.0)
+
+
+@njit(cache=True, inline="always")
 def viscous_pair_sums(
     v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, nu_art, k_wall, rho_i, a, b, cc, sm,
     elastic,
@@ -225,15 +238,8 @@ def viscous_pair_sums(
         ax += (v[j, 0] - v[i, 0]) * nij * w
         ay += (v[j, 1] - v[i, 1]) * nij * w
         if elastic:
-            g_j = shear_modulus[ph_j]
-            s_xx = stress[j, 0]  # loaded whatever j is, so that the selects below need no branch
-            s_xy = stress[j, 1]
-            s_yy = stress[j, 2]
             f = w / r2
-            carries = (not material) | (g_j > 0.0)  # a non-elastic material (water) contributes 0
-            jxx = s_xx if carries else 0.0
-            jxy = s_xy if carries else 0.0
-            jyy = s_yy if carries else 0.0
+            jxx, jxy, jyy = neighbour_stress(stress, kind, phase, shear_modulus, j)
             gxx += (jxx - sxx) * dx * f
             gxy += (jxx - sxx) * dy * f
             hxx += (jxy - sxy) * dx * f
