@@ -64,6 +64,15 @@ class ViscousTerm(IntEnum):
     IMPLICIT = 4  # per-particle mu_eff, direct form, backward Euler (model M5)
 
 
+class ArtificialViscosity(IntEnum):
+    """Where the artificial viscosity alpha c0 dl that damps the acoustic noise acts (docs/numerics.md)."""
+
+    NONE = 0  # alpha = 0
+    LAPLACIAN = 1  # in the viscous Laplacian between material particles: acts on shear as well as compression
+    BULK = 2  # a bulk viscosity: a pressure -alpha rho c0 dl div u with a dissipative force, blind to shear
+    CORRECTED = 3  # the Laplacian of u minus its quadratic reconstruction: damps particle-scale noise only
+
+
 class EffectivePressure(IntEnum):
     """Effective (inter-granular) pressure p' in the yield stress (model Eq. 18-20)."""
 
@@ -146,6 +155,26 @@ class DtStat(IntEnum):
     VISCOUS_LIMITED = 0  # steps whose stable dt was set by the viscous limit
     SUM_DT = 1  # sum of the stable dt [s]
     STEPS = 2
+
+
+class Energy(IntEnum):
+    """Slots of the float64[N_ENERGY] ``energy`` array: the work of each sub-step on the material particles, summed
+    over the steps [J per metre of depth] (the kinetic energy's exact split: each is sum_i m_i u_mid,i . du_i of its
+    sub-step, u_mid the mean of the velocities before and after it)."""
+
+    GRAVITY = 0  # body force, in the prediction
+    VISCOUS = 1  # the viscous (and elastic) acceleration of the prediction: rheology, wall friction, Laplacian AV
+    PRESSURE = 2  # the pressure correction (EOS pressure and the bulk artificial viscosity's force)
+    COLLISION = 3  # the collision term
+    HOLD = 4  # resting bed grains stopped by the bed-mobility term (E4)
+    BULK = 5  # the bulk artificial viscosity's share of PRESSURE, -sum_i V_i zeta_i (div u_i)^2 dt (<= 0; exact up to
+    #           the half step of u_mid)
+    ARTIFICIAL = 6  # the corrected artificial viscosity's share of VISCOUS (u_mid . a_art; the Laplacian form's is
+    #                 not separable from the rheology's)
+    STEPS = 7  # steps accumulated
+
+
+N_ENERGY = 8
 
 
 class CgStat(IntEnum):

@@ -19,7 +19,7 @@ import numpy as np
 from .codes import Kernel, Kind, Law, ViscosityMean, from_name
 from .config.models import Case, HerschelBulkley, MuI, Newtonian
 from .geometry.scene import boundary_layers, read_particle_set
-from .operators.weights import lattice_constants
+from .operators.weights import divergence_constant, lattice_constants
 from .physics.bed_mobility import dimensionless_grain_size, van_rijn_critical_shields
 from .physics.elasticity import numerical_shear_modulus
 from .physics.rheology import material_viscosity, mean_coefficients
@@ -34,6 +34,7 @@ class Lattice(NamedTuple):
     r_list: float  # neighbour-list radius re + skin [m]
     kernel: int  # Kernel
     n0: float  # lattice number density (Eq. 6) [-]
+    n1: float  # -sum_j W'(r) r of the lattice, the divergence of the number density's rate [-]
     lam: float  # Laplacian lambda (Eq. 12) [m^2]
 
 
@@ -70,7 +71,9 @@ class Viscosity(NamedTuple):
     """Viscous-term constants (model section 5, M4)."""
 
     nu: float  # kinematic viscosity of the single Newtonian material (uniform term) [m^2/s]
-    nu_art: float  # artificial viscosity alpha c0 dl within a phase [m^2/s]
+    nu_art: float  # artificial viscosity alpha c0 dl within a phase, Laplacian form (else 0) [m^2/s]
+    nu_bulk: float  # artificial bulk viscosity alpha c0 dl, bulk form (else 0): zeta_i = rho_i nu_bulk [m^2/s]
+    nu_corrected: float  # artificial viscosity alpha c0 dl of the corrected form (else 0) [m^2/s]
     nu_max: float  # largest kinematic viscosity at rest, each law at g = 0 (rest_viscosity_bound), for dt [m^2/s]
     mean: np.ndarray  # (4,) interaction-viscosity coefficients (a, b, c, s) of the ViscosityMean
 
@@ -217,6 +220,26 @@ def is_viscoplastic(case: Case) -> bool:
     return len({m.rheology.viscosity / m.density for m in mats}) > 1
 
 
+def artificial_viscosity_form(case: Case) -> str:
+    """``numerics.artificial_viscosity_form`` with ``auto`` resolved: "laplacian" | "bulk".
+
+    auto: the Laplacian form when some material is a Newtonian fluid (the step of a single Newtonian fluid has no
+    velocity gradient for the corrected form, and water's runouts do not suffer from it), else the corrected form,
+    which damps a granular material's particle-scale noise without the 20-30 % it takes off a runout in the
+    Laplacian form (docs/numerics.md, "Artificial viscosity").
+    """
+    form = case.numerics.artificial_viscosity_form
+    if form == "auto":
+        fluid = any(isinstance(m.rheology, Newtonian) for m in case.materials.values())
+        return "laplacian" if fluid else "corrected"
+    if form == "corrected" and not is_viscoplastic(case):
+        raise ValueError(
+            "numerics.artificial_viscosity_form: corrected needs the velocity gradient of a rheology, and this case "
+            "has one Newtonian viscosity; use laplacian or bulk"
+        )
+    return form
+
+
 def from_case(case: Case) -> Params:
     """Derive every run constant from the case."""
     num = case.numerics
@@ -238,12 +261,23 @@ def from_case(case: Case) -> Params:
     rho0 = np.array([m.density for m in mats])
     rh = _rheology_tables(mats, c0)
     shear_waves = np.sqrt(rh["shear_modulus"] / rho0)
-    nu_art = num.artificial_viscosity * c0 * dl
+    alpha_c0_dl = num.artificial_viscosity * c0 * dl
+    form = artificial_viscosity_form(case)
+    nu_art = alpha_c0_dl if form == "laplacian" else 0.0  # the corrected form's is in nu_corrected
     nu_max = rest_viscosity_bound(rh, rho0, case.g_abs * (case.domain.hi[1] - case.domain.lo[1])) + nu_art
     g = case.geometry.gate
     margin = layers * dl
     return Params(
-        lattice=Lattice(dim=2, dl=dl, re=re, r_list=r_list, kernel=int(kernel), n0=n0, lam=lam),
+        lattice=Lattice(
+            dim=2,
+            dl=dl,
+            re=re,
+            r_list=r_list,
+            kernel=int(kernel),
+            n0=n0,
+            n1=divergence_constant(dl, re, kernel),
+            lam=lam,
+        ),
         grid=Grid(
             lo0=float(lo[0]), lo1=float(lo[1]), cell=cell, nx=nx, ny=ny, n_strips=max(1, int(math.ceil(nx * cell / dl)))
         ),
@@ -257,6 +291,8 @@ def from_case(case: Case) -> Params:
         viscosity=Viscosity(
             nu=float(rh["mu0"][0] / rho0[0]),
             nu_art=nu_art,
+            nu_bulk=alpha_c0_dl if form == "bulk" else 0.0,
+            nu_corrected=alpha_c0_dl if form == "corrected" else 0.0,
             nu_max=nu_max,
             mean=mean_coefficients(from_name(ViscosityMean, num.viscosity_mean)),
         ),

@@ -23,6 +23,7 @@ import threading
 from collections.abc import Callable, Iterator
 
 from . import __version__
+from .analysis.energy import EnergyBudget
 from .analysis.gauges import GaugeSet
 from .analysis.health import HealthMonitor
 from .analysis.probe import Probe
@@ -57,18 +58,21 @@ class Run:
         self.notes = model_notes(self.case, self.sim.prm)  # model choices worth a line in the log and summary
         self.probe: Probe | None = make_probe(self.case)
         self.health = HealthMonitor(self.sim)
+        self.energy = EnergyBudget(self.sim)
         self.gauges = GaugeSet(self.case)
         stored = checkpoint.probe_state if checkpoint is not None else {}
         if stored:
             self.health.load_state_dict(stored)
+            self.energy.load_state_dict(stored)
             self.gauges.load_state_dict(stored)
         interval = self.case.output.sample_interval
         if self.probe is not None:
             if stored:
-                mine = (HealthMonitor.PREFIX, GaugeSet.PREFIX)
+                mine = (HealthMonitor.PREFIX, EnergyBudget.PREFIX, GaugeSet.PREFIX)
                 self.probe.load_state_dict({k: a for k, a in stored.items() if not k.startswith(mine)})
             self.sim.add_schedule("sample", interval, self._sample)
         self.sim.add_schedule("health", interval, self.health.sample)
+        self.sim.add_schedule("energy", interval, self.energy.sample)
         if self.gauges:
             self.sim.add_schedule("gauges", interval, self.gauges.sample)
 
@@ -90,6 +94,7 @@ class Run:
         arrays = {
             **(self.probe.state_dict() if self.probe is not None else {}),
             **self.health.state_dict(),
+            **self.energy.state_dict(),
             **(self.gauges.state_dict() if self.gauges else {}),
         }
         return Checkpoint.of(self.sim.snapshot(), arrays)
@@ -101,6 +106,7 @@ class Run:
             "notes": self.notes,
             "metrics": self.metrics(),
             "health": self.health.metrics(),
+            "energy": self.energy.metrics(),
         }
 
 
@@ -195,6 +201,7 @@ def _finish(run: Run, folder: RunFolder, status: str, diagnosis: str | None) -> 
     summary["checkpoint"] = str(kept[-1]) if kept else None
     outputs = run.probe.write(folder.root) if run.probe is not None else []
     outputs += run.gauges.write(folder.root)
+    outputs += run.energy.write(folder.root)
     if outputs:
         summary["outputs"] = [str(p) for p in outputs]
     folder.write_summary(summary)

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import params as params_mod
 from . import workspace
-from .codes import CgStat, DtStat, Info, Kind, Status, ViscousTerm
+from .codes import N_ENERGY, CgStat, DtStat, Info, Kind, Status, ViscousTerm
 from .config.models import Case
 from .geometry.scene import build_scene, estimate_counts
 from .integrator import stepper
@@ -162,6 +162,7 @@ class Snapshot:
     events: tuple[str, ...]
     dt_stats: tuple[float, ...] = (0.0, 0.0, 0.0)  # codes.DtStat: so a continued run reports the whole run's
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # codes.CgStat
+    energy: tuple[float, ...] = (0.0,) * N_ENERGY  # codes.Energy
 
 
 class Simulation:
@@ -207,6 +208,7 @@ class Simulation:
         sim.events = list(snap.events)
         sim.wk.dt_stats[:] = snap.dt_stats
         sim.wk.cg_stats[:] = snap.cg_stats
+        sim.wk.energy[:] = snap.energy
         sim._cg_unconverged = int(snap.cg_stats[CgStat.UNCONVERGED])
         return sim
 
@@ -227,6 +229,7 @@ class Simulation:
             events=tuple(self.events),
             dt_stats=tuple(self.wk.dt_stats.tolist()),
             cg_stats=tuple(self.wk.cg_stats.tolist()),
+            energy=tuple(self.wk.energy.tolist()),
         )
 
     def _compile(self) -> float:
@@ -331,7 +334,13 @@ class Simulation:
     def _reallocate(self, capacity: int) -> None:
         builds = int(self.wk.builds[0])
         self.wk = workspace.allocate(
-            self.state, self.prm, self.plan, capacity, dt_stats=self.wk.dt_stats, cg_stats=self.wk.cg_stats
+            self.state,
+            self.prm,
+            self.plan,
+            capacity,
+            dt_stats=self.wk.dt_stats,
+            cg_stats=self.wk.cg_stats,
+            energy=self.wk.energy,
         )
         self.wk.builds[0] = builds  # the count of neighbour builds goes on (a step reuses sums only within a call)
 

@@ -65,8 +65,8 @@ def load_study(path: str | Path) -> Study:
 def is_study_file(path: str | Path) -> bool:
     """True when ``path`` is a YAML mapping with a top-level ``study`` key (else: a case file)."""
     try:
-        data = yaml.safe_load(Path(path).read_text())
-    except (OSError, yaml.YAMLError):
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):  # the case loader reports what is wrong with it
         return False
     return isinstance(data, dict) and "study" in data
 

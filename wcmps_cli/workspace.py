@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .codes import ViscousTerm, WallVelocity
+from .codes import N_ENERGY, ArtificialViscosity, ViscousTerm, WallVelocity
 from .integrator.plan import StepPlan
 from .params import Params
 from .physics.bed_mobility import stood_still_boundary
@@ -82,6 +82,12 @@ class Workspace(NamedTuple):
     cg_warm: np.ndarray  # bool[1]: cg_a_last holds the last step's (cleared with the rows: request_rebuild)
     # multiphase (plan.multiphase): length n, else 0
     rho_ref: np.ndarray  # (n,) smoothed density <rho> of the EOS [kg/m^3]
+    # bulk artificial viscosity (plan.artificial_viscosity BULK): length n, else 0
+    div_u: np.ndarray  # (n,) velocity divergence div u* at r* [1/s]
+    q_bulk: np.ndarray  # (n,) bulk viscous pressure q = -zeta div u* [Pa] (0 on boundary rows)
+    acc_art: np.ndarray  # (n_material, 2) corrected artificial viscosity's acceleration [m/s^2] (CORRECTED, else 0)
+    # diagnostics carried over reallocations and checkpoints
+    energy: np.ndarray  # float64[N_ENERGY] energy budget (codes.Energy) [J/m]
 
 
 def neighbour_capacity(prm: Params) -> int:
@@ -97,8 +103,10 @@ def allocate(
     capacity: int | None = None,
     dt_stats: np.ndarray | None = None,
     cg_stats: np.ndarray | None = None,
+    energy: np.ndarray | None = None,
 ) -> Workspace:
-    """Buffers for ``state`` under ``plan``; ``dt_stats`` and ``cg_stats`` carry the statistics over a reallocation.
+    """Buffers for ``state`` under ``plan``; ``dt_stats``, ``cg_stats`` and ``energy`` carry the statistics over a
+    reallocation.
 
     The neighbour rows are marked for a rebuild at the first step.
     """
@@ -106,6 +114,7 @@ def allocate(
     cap = capacity or neighbour_capacity(prm)
     nr = n if plan.rheology else 0
     ni = n if plan.viscous == ViscousTerm.IMPLICIT else 0
+    bulk = plan.artificial_viscosity == ArtificialViscosity.BULK
     w = prm.walls
     face, depth = boundary_faces(state.x, state.kind, state.n_material, (w.lo0, w.lo1), (w.hi0, w.hi1))
     return Workspace(
@@ -161,6 +170,10 @@ def allocate(
         cg_a_last=np.zeros((ni, 2)),
         cg_warm=np.zeros(1, np.bool_),
         rho_ref=np.zeros(n if plan.multiphase else 0),
+        div_u=np.zeros(n if bulk else 0),
+        q_bulk=np.zeros(n if bulk else 0),
+        acc_art=np.zeros((state.n_material if plan.artificial_viscosity == ArtificialViscosity.CORRECTED else 0, 2)),
+        energy=np.zeros(N_ENERGY) if energy is None else energy,
     )
 
 
@@ -171,7 +184,7 @@ def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None)
     an upper bound); a test checks it against the allocation of the shipped cases.
     """
     cap = capacity or neighbour_capacity(prm)
-    state = 16 + 16 + 8 + 1 + 1 + 8 + 24  # x, v, p, kind, phase, pid, stress
+    state = 16 + 16 + 8 + 1 + 1 + 8 + 24 + 8  # x, v, p, kind, phase, pid, stress, density_ratio
     base = 8 + 16 + 16 + 8 + 16 + 4 * cap + 4 + 4 + 8 + 1 + 8  # nd, acc, x_pred, scratch, x_build, rows, mirror, faces
     extra = 16 if plan.wall_velocity == WallVelocity.NO_SLIP_FACE else 0
     if plan.rheology:
@@ -187,6 +200,10 @@ def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None)
         extra += 8  # rho_ref
     if plan.erosion:
         extra += 5 + (8 if plan.elastic else 0)  # held, stood, still, kept, calm, p_last
+    if plan.artificial_viscosity == ArtificialViscosity.BULK:
+        extra += 16  # div_u, q_bulk
+    elif plan.artificial_viscosity == ArtificialViscosity.CORRECTED:
+        extra += 16  # acc_art
     return state + base + extra
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 import yaml
 from click.testing import CliRunner
@@ -120,3 +121,17 @@ def test_console_script_has_no_traceback(tmp_path):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     assert "numerics.cfll" in proc.stderr
+
+
+@pytest.mark.parametrize("command", ["validate", "run", "info", "study"])
+def test_a_file_that_is_not_text_is_reported_with_its_line(tmp_path, command):
+    """300 random bytes, and a YAML file with one byte that is not UTF-8 on its second line: exit 2, located."""
+    noise = tmp_path / "noise.yaml"
+    noise.write_bytes(np.random.default_rng(0).integers(0, 256, 300, dtype=np.uint8).tobytes() + b"\xff")
+    latin = tmp_path / "latin.yaml"
+    latin.write_bytes(b"name: caf\xe9\n")
+    for path, line in ((noise, None), (latin, 1)):
+        result = CliRunner().invoke(main, [command, str(path)])
+        assert result.exit_code == 2, result.output
+        assert "Traceback" not in result.output and "not a text file" in result.output
+        assert f"{path}:{line}:" in result.output if line else str(path) in result.output

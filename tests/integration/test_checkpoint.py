@@ -68,6 +68,7 @@ def test_restart_is_bit_identical(tmp_path, with_case):
         assert np.array_equal(getattr(second.sim.state, name), getattr(direct.sim.state, name)), name
     assert second.probe.rows == direct.probe.rows
     assert second.health.rows == direct.health.rows
+    assert second.energy.rows == direct.energy.rows and np.array_equal(second.sim.wk.energy, direct.sim.wk.energy)
     # NaN-aware (a metric with no reference point yet is NaN): same figures, same text
     assert json.dumps(second.summary()["metrics"], sort_keys=True) == json.dumps(direct.metrics(), sort_keys=True)
     assert json.dumps(second.health.metrics(), sort_keys=True) == json.dumps(direct.health.metrics(), sort_keys=True)

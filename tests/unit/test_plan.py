@@ -196,6 +196,7 @@ def test_as_codes_spells_every_field():
         "collisions": True,
         "erosion": False,
         "bed_shear": False,
+        "artificial_viscosity": "corrected",  # auto: no Newtonian fluid in the scene
     }
     assert set(codes) == set(StepPlan._fields)
 

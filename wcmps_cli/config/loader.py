@@ -135,11 +135,19 @@ def model_from_text(
 
 
 def read_text(path: str | Path, what: str = "case file") -> str:
-    """The text of ``path``, or a :class:`CaseError` naming it."""
+    """The UTF-8 text of ``path``, or a :class:`CaseError` naming it (and the line of a byte that is not UTF-8)."""
     try:
-        return Path(path).read_text()
+        data = Path(path).read_bytes()
     except OSError as exc:
         raise CaseError(f"{path}: cannot read {what} ({exc.strerror})") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise CaseError(
+            f"{path}:{line}: not a text file: byte 0x{data[exc.start]:02x} at offset {exc.start} is not UTF-8 "
+            f"(a {what} is YAML text)"
+        ) from None
 
 
 def case_from_text(

@@ -461,6 +461,14 @@ class Numerics(Strict):
         le=1.0,
         description="alpha in the artificial kinematic viscosity alpha c0 dl between material particles [-]",
     )
+    artificial_viscosity_form: Literal["auto", "laplacian", "corrected", "bulk"] = Field(
+        "auto",
+        description="how alpha c0 dl acts: laplacian = added to the viscosity of the viscous Laplacian (damps shear "
+        "as well as the noise); corrected = the Laplacian of the velocity minus its quadratic reconstruction from "
+        "the velocity gradient (damps the particle-scale noise, not a resolved shear; needs a rheology); bulk = a "
+        "bulk viscosity, a pressure q = -alpha rho c0 dl div u with a dissipative force (damps compression only); "
+        "auto = laplacian when some material is a Newtonian fluid, else corrected (docs/numerics.md)",
+    )
     viscosity_mean: Literal["own", "arithmetic", "harmonic"] = Field(
         "harmonic",
         description="interaction viscosity mu_ij of a pair: mu_i, (mu_i + mu_j)/2 or 2 mu_i mu_j/(mu_i + mu_j) "

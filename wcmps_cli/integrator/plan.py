@@ -15,6 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..codes import (
+    ArtificialViscosity,
     EffectivePressure,
     Kind,
     PorePressure,
@@ -24,7 +25,7 @@ from ..codes import (
     from_name,
 )
 from ..config.models import Case, HerschelBulkley, MuI
-from ..params import Params, asks_grain_share, from_case, is_viscoplastic
+from ..params import Params, artificial_viscosity_form, asks_grain_share, from_case, is_viscoplastic
 from ..state import ParticleState
 
 # viscous_integration: auto picks the implicit step when the explicit viscous limit would be this many
@@ -50,6 +51,7 @@ class StepPlan(NamedTuple):
     collisions: bool  # inelastic collisions of close particles
     erosion: bool  # a rigid bed eroded at its surface: resting bed grains are held (model section 6, E1-E4)
     bed_shear: bool  # the log-law bed shear stress acts between the water and the bed surface (E5)
+    artificial_viscosity: int  # ArtificialViscosity: where alpha c0 dl acts
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -59,11 +61,12 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
     """
     num = case.numerics
     mats = list(case.materials.values())
+    art = from_name(ArtificialViscosity, artificial_viscosity_form(case)) if num.artificial_viscosity > 0 else 0
     if viscous_integration(case, prm)[0] == "implicit":
         viscous = ViscousTerm.IMPLICIT
     elif is_viscoplastic(case):
         viscous = ViscousTerm.INDIRECT if num.stress_divergence == "indirect" else ViscousTerm.DIRECT
-    elif mats[0].rheology.viscosity > 0 or num.artificial_viscosity > 0:
+    elif mats[0].rheology.viscosity > 0 or art == ArtificialViscosity.LAPLACIAN:
         viscous = ViscousTerm.UNIFORM
     else:
         viscous = ViscousTerm.NONE
@@ -82,6 +85,7 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         collisions=num.collision.enabled,
         erosion=bool(_eroding(mats)),
         bed_shear=any(m.erosion.bed_shear for m in _eroding(mats)),
+        artificial_viscosity=int(art),
     )
 
 
@@ -212,26 +216,31 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
             ),
         )
     )
+    laplacian_av = " + artificial viscosity" if plan.artificial_viscosity == ArtificialViscosity.LAPLACIAN else ""
     viscous = {
         ViscousTerm.NONE: None,
-        ViscousTerm.UNIFORM: "uniform Newtonian Laplacian + artificial viscosity",
+        ViscousTerm.UNIFORM: "uniform Newtonian Laplacian" + laplacian_av,
         ViscousTerm.DIRECT: "direct div(tau) with mu_ij (Eq. 21), explicit",
         ViscousTerm.INDIRECT: "indirect div(2 mu E) (Eq. 22-23), explicit",
         ViscousTerm.IMPLICIT: f"direct div(tau) with mu_ij (Eq. 21), {_theta_method(theta)}, PCG",
     }[ViscousTerm(plan.viscous)]
     if viscous:
         steps.append(("viscous", f"{viscous}; walls {wall}"))
+    if plan.artificial_viscosity == ArtificialViscosity.CORRECTED:
+        steps.append(
+            ("artificial viscosity", "alpha c0 dl Laplacian of u minus its quadratic reconstruction (damps noise only)")
+        )
     if plan.elastic:
         share = "; the skeleton's G scaled by the grains' share p'/p (S1d)" if plan.grain_share else ""
         steps.append(("elastic stress", f"Jaumann-rate Hooke update, radial return onto tau_y; MPS div(s){share}"))
     steps.append(("prediction", "u* = u + dt (a_visc + g), r* = r + dt u*"))
-    steps.append(
-        (
-            "density and EOS",
-            "n* and Tait pressure" + (" with smoothed reference density <rho>" if plan.multiphase else ""),
-        )
-    )
+    density = "n* and Tait pressure" + (" with smoothed reference density <rho>" if plan.multiphase else "")
+    steps.append(("density and EOS", density))
     steps.append(("ghost pressure", "wall pressure continued hydrostatically"))
+    if plan.artificial_viscosity == ArtificialViscosity.BULK:
+        steps.append(
+            ("bulk viscosity", "q = -alpha rho c0 dl div u* at r*, its force the adjoint of div u (dissipative)")
+        )
     grad = PressureGradient(plan.pressure_gradient).name.lower()
     steps.append(("pressure gradient", f"{grad} form" + (", pair density rho_ij" if plan.multiphase else "")))
     steps.append(("correction", "u += dt a_p, r += dt^2 a_p"))
@@ -248,6 +257,7 @@ def as_codes(plan: StepPlan) -> dict[str, str | bool]:
         "effective_pressure": EffectivePressure,
         "viscous": ViscousTerm,
         "pressure_gradient": PressureGradient,
+        "artificial_viscosity": ArtificialViscosity,
     }
     return {k: (names[k](v).name.lower() if k in names else bool(v)) for k, v in plan._asdict().items()}
 

@@ -23,8 +23,10 @@ from numba import njit, prange
 from ..codes import (
     N_MATERIAL_KINDS,
     N_PRESSURE_KINDS,
+    ArtificialViscosity,
     DtStat,
     EffectivePressure,
+    Energy,
     Info,
     PorePressure,
     Status,
@@ -32,7 +34,14 @@ from ..codes import (
     WallVelocity,
 )
 from ..neighbours.cell_list import bin_particles, build_neighbour_rows
-from ..operators.rows import copy_points, copy_values
+from ..operators.rows import add_points, copy_points, copy_values
+from ..physics.acoustic import (
+    add_bulk_viscous_acceleration,
+    bulk_viscous_dissipation,
+    bulk_viscous_pressure,
+    corrected_artificial_viscosity,
+    velocity_divergence,
+)
 from ..physics.bed_mobility import (
     add_bed_shear,
     bed_shields_number,
@@ -73,6 +82,7 @@ from ..physics.rheology import (
     viscous_stress,
 )
 from ..physics.viscosity import viscous_acceleration_uniform
+from .energy import increment_work, kinetic_energy, prediction_work
 from .implicit_viscosity import implicit_viscous_acceleration
 
 
@@ -105,7 +115,9 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if not refresh_neighbours(x, n_press, prm, wk):
             return Status.GROW_NEIGHBOURS
         if plan.erosion:  # resting bed grains stop and are held for this step (E1-E4)
+            ke = kinetic_energy(v, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
             bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk)
+            wk.energy[Energy.HOLD] += kinetic_energy(v, phase, prm.eos.rho0, prm.lattice.dl, n_mat) - ke
         umax = max_speed(v, n_mat)
         if not math.isfinite(umax):
             wk.info[Info.PARTICLE] = -1
@@ -136,14 +148,24 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if not refresh_neighbours(wk.x_pred, n_press, prm, wk):
             return Status.GROW_NEIGHBOURS
         record_dt(dt_limit, umax, prm, wk.dt_stats)  # here: a step retried after GROW_NEIGHBOURS counts once
+        w_gravity, w_viscous, w_art = prediction_work(
+            v, wk.acc, wk.acc_art, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat
+        )
+        wk.energy[Energy.GRAVITY] += w_gravity
+        wk.energy[Energy.VISCOUS] += w_viscous
+        wk.energy[Energy.ARTIFICIAL] += w_art
         commit_prediction(x, v, wk.x_pred, wk.acc, gx, gy, dt, n_mat)
-        # 5. number density and pressure at r*
+        # 5. density and pressure at r*
         reuse = plan.erosion and wk.builds[0] == density_build
-        pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse, gx == g_last[0] and gy == g_last[1], prm, wk, p)
+        steady = gx == g_last[0] and gy == g_last[1]
+        pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse, steady, prm, wk, p)
         density_build = wk.builds[0]
         g_last = (gx, gy)
-        # 6. pressure correction
+        # 6. pressure correction (with the bulk viscosity, if any)
         pressure_gradient_term(plan, p, x, kind, phase, n_mat, prm, wk)  # held rows get 0
+        if plan.artificial_viscosity == ArtificialViscosity.BULK:
+            bulk_viscosity_term(plan, x, v, kind, phase, n_mat, n_press, dt, prm, wk)
+        wk.energy[Energy.PRESSURE] += increment_work(v, wk.acc, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
         correct(x, v, wk.acc, dt, n_mat)
         if plan.collisions:
             collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk)
@@ -151,6 +173,7 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         clock[0] = t_stop if lands else t + dt
         clock[1] = dt
         clock[2] += 1.0
+        wk.energy[Energy.STEPS] += 1.0
         status = check_guards(x, v, wk.nd, n_mat, prm, wk.info)
         if status != Status.REACHED_STOP:
             return status
@@ -280,7 +303,8 @@ def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, reuse_st
     )  # fmt: skip
     if plan.viscous == ViscousTerm.IMPLICIT:
         return 0.0  # no viscous dt limit to find (stable_dt)
-    return max_kinematic_viscosity(wk.mu_eff, phase, prm.eos.rho0, n_mat, wk.held, plan.erosion) + prm.viscosity.nu_art
+    nu_art = prm.viscosity.nu_art + prm.viscosity.nu_corrected
+    return max_kinematic_viscosity(wk.mu_eff, phase, prm.eos.rho0, n_mat, wk.held, plan.erosion) + nu_art
 
 
 @njit(cache=True, inline="always")
@@ -430,6 +454,12 @@ def viscous_term(plan, v, x, stress, kind, phase, n_mat, n_press, dt, gx, gy, pr
         wk.acc[:n_mat] = 0.0
     if plan.elastic and plan.viscous != ViscousTerm.DIRECT:  # the direct form fused it above
         elastic_stress_term(plan, x, stress, kind, phase, n_mat, n_press, dt, prm, wk)
+    if plan.artificial_viscosity == ArtificialViscosity.CORRECTED:  # the noise's damping, in wk.acc_art too
+        corrected_artificial_viscosity(
+            v, x, kind, phase, wk.strain, wk.spin, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n0, lat.lam,
+            lat.dim, visc.nu_corrected, wk.held, plan.erosion, wk.acc_art,
+        )  # fmt: skip
+        add_points(wk.acc_art, wk.acc, n_mat)
 
 
 @njit(cache=True, inline="always")
@@ -516,6 +546,20 @@ def pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse_still, steady, pr
 
 
 @njit(cache=True, inline="always")
+def bulk_viscosity_term(plan, x, v, kind, phase, n_mat, n_press, dt, prm, wk):
+    """The bulk viscosity's acceleration, from q = -alpha rho c0 dl div u* at r*, added to ``wk.acc``; its
+    dissipation into the energy budget (:mod:`~wcmps_cli.physics.acoustic`)."""
+    lat, visc, rho0 = prm.lattice, prm.viscosity, prm.eos.rho0
+    velocity_divergence(v, x, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n1, lat.dim, wk.div_u)
+    bulk_viscous_pressure(wk.div_u, phase, rho0, visc.nu_bulk, n_mat, wk.q_bulk)
+    add_bulk_viscous_acceleration(
+        wk.q_bulk, x, kind, phase, rho0, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n1, lat.dim, wk.held,
+        plan.erosion, wk.acc,
+    )  # fmt: skip
+    wk.energy[Energy.BULK] -= dt * bulk_viscous_dissipation(wk.div_u, phase, rho0, visc.nu_bulk, lat.dl, n_mat)
+
+
+@njit(cache=True, inline="always")
 def pressure_gradient_term(plan, p, x, kind, phase, n_mat, prm, wk):
     """Pressure acceleration a_p into ``wk.acc`` (model Eq. 9; the pair-density form of section 6)."""
     lat, eos = prm.lattice, prm.eos
@@ -551,6 +595,7 @@ def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
         v, x, kind, phase, wk.nbr, wk.nbr_count, n_mat, col.distance, col.restitution, prm.eos.rho0, wk.held,
         plan.erosion, wk.acc,
     )  # fmt: skip
+    wk.energy[Energy.COLLISION] += increment_work(v, wk.acc, 1.0, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
     apply_collision(x, v, wk.acc, dt, n_mat)
 
 

@@ -24,6 +24,7 @@ import h5py
 import numpy as np
 
 from .. import __version__
+from ..codes import N_ENERGY
 from ..config.loader import CaseError, case_from_text, case_to_yaml
 from ..config.models import Case
 from ..simulation import Clock, Snapshot
@@ -38,6 +39,11 @@ NAME_PATTERN = re.compile(r"^checkpoint_(\d{9})\.h5$")
 # Exact dtypes on disk; a restart must see the arrays the writer had.
 DTYPES_V1 = {"x": np.float64, "v": np.float64, "p": np.float64, "kind": np.int8, "phase": np.int8, "pid": np.int64}
 DTYPES = {**DTYPES_V1, "stress": np.float64}
+
+
+def stored_dtypes(version: int) -> dict[str, type]:
+    """The state arrays a checkpoint of format ``version`` holds, with their dtypes on disk."""
+    return DTYPES if version >= 2 else DTYPES_V1
 
 
 class CheckpointError(Exception):
@@ -59,6 +65,7 @@ class Checkpoint:
     events: list[str] = field(default_factory=list)
     dt_stats: tuple[float, ...] = (0.0, 0.0, 0.0)  # time-step statistics of the run so far (codes.DtStat)
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # implicit-solver statistics (codes.CgStat)
+    energy: tuple[float, ...] = (0.0,) * N_ENERGY  # the energy budget of the run so far (codes.Energy)
     wcmps_version: str = __version__
     path: Path | None = None
 
@@ -77,6 +84,7 @@ class Checkpoint:
             events=list(snap.events),
             dt_stats=tuple(snap.dt_stats),
             cg_stats=tuple(snap.cg_stats),
+            energy=tuple(snap.energy),
         )
 
     def snapshot(self) -> Snapshot:
@@ -90,6 +98,7 @@ class Checkpoint:
             events=tuple(self.events),
             dt_stats=tuple(self.dt_stats),
             cg_stats=tuple(self.cg_stats),
+            energy=tuple(self.energy),
         )
 
 
@@ -107,7 +116,7 @@ def checksum(ck: Checkpoint, case_text: str, version: int = FORMAT_VERSION) -> s
     h.update(np.array([ck.t, ck.dt], np.float64).tobytes())
     h.update(np.array([ck.step, ck.neighbour_capacity], np.int64).tobytes())
     h.update(case_text.encode())
-    for name, dtype in (DTYPES if version >= 2 else DTYPES_V1).items():
+    for name, dtype in stored_dtypes(version).items():
         h.update(np.ascontiguousarray(getattr(ck.state, name), dtype=dtype).tobytes())
     for name in sorted(ck.probe_state):
         h.update(np.ascontiguousarray(ck.probe_state[name], np.float64).tobytes())
@@ -148,6 +157,7 @@ def write_checkpoint(path: Path, ck: Checkpoint) -> Path:
             run.attrs["events"] = json.dumps(ck.events)
             run.attrs["dt_stats"] = json.dumps(list(ck.dt_stats))
             run.attrs["cg_stats"] = json.dumps(list(ck.cg_stats))
+            run.attrs["energy"] = json.dumps(list(ck.energy))
             f.flush()
     return path
 
@@ -205,7 +215,7 @@ def _read_content(path: Path, f: h5py.File, version: int) -> tuple[Checkpoint, t
     except CaseError as exc:
         raise CheckpointError(f"{path}: the stored case no longer validates with wcmps {__version__}:\n{exc}") from None
     parts = f["particles"]
-    stored = DTYPES if version >= 2 else DTYPES_V1  # a version-1 state gets zero stress
+    stored = stored_dtypes(version)  # a version-1 state gets zero stress
     state = ParticleState(**{name: np.ascontiguousarray(parts[name][()], dtype=dt) for name, dt in stored.items()})
     clock = f["clock"].attrs
     run = f["run"].attrs
@@ -221,6 +231,7 @@ def _read_content(path: Path, f: h5py.File, version: int) -> tuple[Checkpoint, t
         events=json.loads(run["events"]),
         dt_stats=tuple(json.loads(run["dt_stats"])) if "dt_stats" in run else (0.0, 0.0, 0.0),
         cg_stats=tuple(json.loads(run["cg_stats"])) if "cg_stats" in run else (0.0, 0.0, 0.0, 0.0),
+        energy=tuple(json.loads(run["energy"])) if "energy" in run else (0.0,) * N_ENERGY,
         wcmps_version=str(f.attrs["wcmps_version"]),
         path=path,
     )

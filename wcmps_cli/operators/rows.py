@@ -29,6 +29,14 @@ def copy_values(src, dst, n):
 
 
 @njit(cache=True, inline="always")
+def add_points(src, dst, n):
+    """dst[:n] += src[:n] for (n, 2) arrays."""
+    for i in range(n):
+        dst[i, 0] += src[i, 0]
+        dst[i, 1] += src[i, 1]
+
+
+@njit(cache=True, parallel=True)
 def copy_points(src, dst, n):
     """dst[i, 0:2] = src[i, 0:2] for i < n ((n, 2) arrays)."""
     for i in range(n):

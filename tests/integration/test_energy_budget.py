@@ -1,0 +1,50 @@
+"""The energy budget of a run (analysis/energy.py): it closes to round-off, names where the energy went, is
+written to the run folder, and tells the artificial viscosity's share apart from the rheology's."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from wcmps_cli.config import load_case
+from wcmps_cli.io.run_folder import RunFolder
+from wcmps_cli.runner import Run, execute
+
+from ..helpers import COLLAPSE, coarse_case
+
+pytestmark = [pytest.mark.integration, pytest.mark.slow]
+
+
+@pytest.mark.parametrize("form", ["corrected", "bulk", "laplacian"])
+def test_the_collapse_budget_closes_and_names_its_terms(form):
+    case = load_case(
+        COLLAPSE, ["numerics.dl=0.005", "numerics.end_time=0.15", f"numerics.artificial_viscosity_form={form}"]
+    )
+    run = Run(case)
+    run.run()
+    e = run.summary()["energy"]
+    assert abs(e["closure"]) < 1e-9  # the sub-step works add up to the kinetic energy's change
+    assert e["gravity_work"] > 0 and e["dissipated"] > 0 and e["viscous"] < 0
+    assert e["gravity_work"] == pytest.approx(e["potential_released"], rel=0.05)  # the step's splitting error
+    assert e["collisions"] <= 0
+    if form == "corrected":
+        assert e["artificial_viscosity"] < 0 and e["bulk_viscosity"] == 0.0  # the limiter: it only takes energy
+    elif form == "bulk":
+        assert e["bulk_viscosity"] < 0 and e["artificial_viscosity"] == 0.0
+    else:  # inside the viscous work: not separable
+        assert e["artificial_viscosity"] == e["bulk_viscosity"] == 0.0 and e["viscous_includes_artificial_viscosity"]
+    assert 0 < e["shares"]["numerical"] < 1
+
+
+def test_the_budget_is_written_to_the_run_folder(tmp_path):
+    case = coarse_case("numerics.end_time=0.02")
+    folder = RunFolder(tmp_path / "run")
+    assert execute(Run(case), folder) == 0
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert abs(summary["energy"]["closure"]) < 1e-9
+    table = np.loadtxt(tmp_path / "run" / "energy.csv", delimiter=",", skiprows=1)
+    rows = round(0.02 / case.output.sample_interval) + 1  # one per sample, t = 0 included
+    assert table.shape == (rows, 10) and table[-1, 0] == pytest.approx(0.02)
+    assert (tmp_path / "run" / "energy.png").stat().st_size > 1000

@@ -1,0 +1,155 @@
+"""The energy budget of a run: where the energy released by gravity went, term by term.
+
+The compiled step accumulates the work of each sub-step on the material (:mod:`~wcmps_cli.integrator.energy`,
+slots :class:`~wcmps_cli.codes.Energy`); their sum is the change of the kinetic energy to round-off.
+:class:`EnergyBudget` samples these sums with the kinetic and potential energy at every
+``output.sample_interval`` and reports, in ``summary.json`` under ``energy`` [J per metre of depth]:
+
+- ``gravity_work`` and ``potential_released`` (the potential energy given up, sum_i m_i g . (x_i - x_i(0)); the two
+  differ by the time discretisation);
+- ``kinetic``, ``kinetic_initial``;
+- the work of each term (negative: taken from the flow): ``viscous`` (rheology, elastic stress, wall friction and
+  the artificial viscosity), of which ``artificial_viscosity`` (its corrected form; the Laplacian form's is not
+  separable), ``pressure`` (the EOS pressure and the bulk artificial viscosity), of which ``bulk_viscosity``,
+  ``collisions``, ``bed_hold`` (grains stopped by the bed-mobility term);
+- ``dissipated`` = gravity work - kinetic energy gained, ``closure`` = the budget's residual relative to it;
+- ``shares``: each term's part of ``dissipated``, and ``numerical``: the part of the terms that are not physics
+  (artificial viscosity, pressure work with the bulk viscosity, collisions; the Laplacian artificial viscosity is
+  not separable from the viscous work: ``viscous_includes_artificial_viscosity`` says when it is there).
+
+``energy.csv`` and ``energy.png`` in the run folder hold the time series.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..codes import ArtificialViscosity, Energy
+
+COLUMNS = ("t", "kinetic", "potential_released", "gravity", "viscous", "artificial_viscosity", "pressure",
+           "bulk_viscosity", "collisions", "bed_hold")  # fmt: skip
+TERMS = {  # column -> Energy slot
+    "gravity": Energy.GRAVITY,
+    "viscous": Energy.VISCOUS,
+    "artificial_viscosity": Energy.ARTIFICIAL,
+    "pressure": Energy.PRESSURE,
+    "bulk_viscosity": Energy.BULK,
+    "collisions": Energy.COLLISION,
+    "bed_hold": Energy.HOLD,
+}
+
+
+class EnergyBudget:
+    """Samples the energy budget of a simulation (module docstring)."""
+
+    PREFIX = "energy."  # names of its arrays in a checkpoint's probe state
+
+    def __init__(self, sim):
+        self.sim = sim
+        self.g = np.asarray(sim.case.gravity, dtype=float)
+        self.rows: list[tuple[float, ...]] = []
+        self.x0 = self._material_by_id(sim)[1]  # initial positions by particle id, for the potential energy
+        self.ke0 = self._kinetic(sim)
+
+    @staticmethod
+    def _material_by_id(sim) -> tuple[np.ndarray, np.ndarray]:
+        s = sim.state
+        n = s.n_material
+        order = np.argsort(s.pid[:n])
+        return order, s.x[:n][order]
+
+    def _mass(self, sim) -> np.ndarray:
+        s = sim.state
+        return sim.prm.eos.rho0[s.phase[: s.n_material]] * sim.prm.lattice.dl**2  # per unit depth [kg/m]
+
+    def _kinetic(self, sim) -> float:
+        s = sim.state
+        return float(0.5 * (self._mass(sim) * (s.v[: s.n_material] ** 2).sum(axis=1)).sum())
+
+    def sample(self, sim) -> None:
+        order, x = self._material_by_id(sim)
+        m = self._mass(sim)[order]
+        released = float((m * ((x - self.x0[: x.shape[0]]) @ self.g)).sum()) if x.shape == self.x0.shape else np.nan
+        e = sim.wk.energy
+        self.rows.append((sim.clock.t, self._kinetic(sim), released, *(float(e[k]) for k in TERMS.values())))
+
+    def series(self) -> np.ndarray:
+        return np.asarray(self.rows, float).reshape(-1, len(COLUMNS))
+
+    def metrics(self) -> dict:
+        """The budget at the last sample (module docstring); {} before any."""
+        if not self.rows:
+            return {}
+        last = dict(zip(COLUMNS, self.rows[-1]))
+        gained = last["kinetic"] - self.ke0
+        work = sum(last[k] for k in ("gravity", "viscous", "pressure", "collisions", "bed_hold"))
+        dissipated = last["gravity"] - gained
+        scale = max(abs(last["gravity"]), abs(dissipated), 1e-300)
+        parts = ("viscous", "artificial_viscosity", "pressure", "bulk_viscosity", "collisions", "bed_hold")
+        taken = {k: -last[k] for k in parts}
+        shares = {k: v / dissipated for k, v in taken.items()} if dissipated > 0 else {}
+        if shares:
+            numerical = taken["artificial_viscosity"] + taken["pressure"] + taken["collisions"]
+            shares["numerical"] = numerical / dissipated
+        return {
+            "gravity_work": last["gravity"],
+            "potential_released": last["potential_released"],
+            "kinetic": last["kinetic"],
+            "kinetic_initial": self.ke0,
+            **{k: last[k] for k in parts},
+            "dissipated": dissipated,
+            "closure": (gained - work) / scale,
+            "shares": shares,
+            "viscous_includes_artificial_viscosity": self.sim.plan.artificial_viscosity
+            == ArtificialViscosity.LAPLACIAN,
+        }
+
+    def write(self, folder: Path) -> list[Path]:
+        """energy.csv and energy.png in ``folder``; returns their paths."""
+        a = self.series()
+        if not len(a):
+            return []
+        csv = folder / "energy.csv"
+        np.savetxt(csv, a, delimiter=",", header=",".join(COLUMNS) + "  [s, J/m]", comments="")
+        png = folder / "energy.png"
+        _plot(a, png, self.sim.case.name)
+        return [csv, png]
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        return {
+            self.PREFIX + "rows": self.series(),
+            self.PREFIX + "x0": self.x0,
+            self.PREFIX + "ke0": np.array([self.ke0]),
+        }
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        if self.PREFIX + "rows" in d:
+            self.rows = [tuple(r) for r in np.asarray(d[self.PREFIX + "rows"]).tolist()]
+            self.x0 = np.asarray(d[self.PREFIX + "x0"])
+            self.ke0 = float(d[self.PREFIX + "ke0"][0])
+
+
+def _plot(a: np.ndarray, path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    c = dict(zip(COLUMNS, a.T))
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(c["t"], c["gravity"], "k-", label="work of gravity")
+    ax.plot(c["t"], c["kinetic"] - c["kinetic"][0], "k--", label="kinetic energy gained")
+    for k, style in (("viscous", "C0"), ("artificial_viscosity", "C5"), ("pressure", "C1"), ("bulk_viscosity", "C2"),
+                     ("collisions", "C3"), ("bed_hold", "C4")):  # fmt: skip
+        if np.any(c[k] != 0.0):
+            ax.plot(c["t"], -c[k], style, label=f"taken by {k.replace('_', ' ')}")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("energy [J/m]")
+    ax.set_title(f"{title}: energy budget")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

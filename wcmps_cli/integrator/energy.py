@@ -1,0 +1,55 @@
+"""The energy budget of a step: the work of each sub-step on the material particles (codes.Energy).
+
+In the fractional step (model section 7) each term changes the velocities in a sub-step of its own, so the
+kinetic energy's change over a step splits exactly into one part per sub-step: sum_i m_i u_mid,i . du_i, with du_i
+the sub-step's velocity change and u_mid,i the mean of the velocities before and after it.  Summed over the steps,
+these are the work of gravity, of the viscous (and elastic) term, of the pressure correction, of the collisions and
+of the bed-mobility stops; the kinetic energy of the run is their sum (to round-off).  Masses are per unit depth,
+m_i = rho0[phase_i] dl^2 [kg/m], so the budget is in J/m.
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+
+@njit(cache=True)
+def prediction_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat):
+    """(W_gravity, W_viscous, W_artificial) of u* = u + dt (a_visc + g) [J/m]; call before the velocities are
+    committed.  W_artificial is the share of ``acc_art``, a part of a_visc (0 when it is empty)."""
+    wg = 0.0
+    wv = 0.0
+    wa = 0.0
+    art = acc_art.shape[0] > 0
+    for i in range(n_mat):
+        dux = dt * (acc[i, 0] + gx)
+        duy = dt * (acc[i, 1] + gy)
+        mx = v[i, 0] + 0.5 * dux
+        my = v[i, 1] + 0.5 * duy
+        m = rho0[phase[i]]
+        wg += m * (mx * gx + my * gy)
+        wv += m * (mx * acc[i, 0] + my * acc[i, 1])
+        if art:
+            wa += m * (mx * acc_art[i, 0] + my * acc_art[i, 1])
+    s = dt * dl * dl
+    return wg * s, wv * s, wa * s
+
+
+@njit(cache=True)
+def increment_work(v, du, scale, phase, rho0, dl, n_mat):
+    """sum_i m_i (u_i + du_i/2) . du_i with du = scale * ``du`` [J/m]; call before u += du."""
+    w = 0.0
+    for i in range(n_mat):
+        dux = scale * du[i, 0]
+        duy = scale * du[i, 1]
+        w += rho0[phase[i]] * ((v[i, 0] + 0.5 * dux) * dux + (v[i, 1] + 0.5 * duy) * duy)
+    return w * dl * dl
+
+
+@njit(cache=True)
+def kinetic_energy(v, phase, rho0, dl, n_mat):
+    """sum_i m_i |u_i|^2 / 2 [J/m]."""
+    e = 0.0
+    for i in range(n_mat):
+        e += rho0[phase[i]] * (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
+    return 0.5 * e * dl * dl
