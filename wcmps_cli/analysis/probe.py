@@ -3,6 +3,13 @@
 A probe has ``sample(t, state)`` (called every ``output.sample_interval``),
 ``metrics()`` (a flat dict of named error figures) and ``write(run_dir)``
 (time-series CSV and, where a person would rather look, a PNG).
+
+A probe computes a metric only against a reference that applies to the scene
+(:mod:`wcmps_cli.analysis.applicability`): it reads what its references assume from
+the case's geometry (:meth:`Probe.scene_values`, checked against the analysis
+section: :meth:`Probe.analysis_conflicts`), rescales the dimensionless ones to the
+scene and leaves out the others (:meth:`Probe.skip`: ``skipped`` maps the metric
+names left out, as a glob pattern, to the reason, ``metrics_skipped`` in summary.json).
 Probes are chosen by the case's ``analysis.kind``: each benchmark is one module
 of :mod:`wcmps_cli.analysis.benchmarks` whose probe's ``kind`` is that string,
 found by :mod:`wcmps_cli.analysis.registry`.
@@ -16,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config.models import Case
+from .applicability import SceneValue
 
 
 class Probe:
@@ -34,6 +42,26 @@ class Probe:
         self.x0, self.y0 = case.domain.lo  # lower-left corner of the domain [m]
         self.g = case.g_abs  # |g| [m/s^2]
         self.rows: list[tuple[float, ...]] = []
+        # metric names left out (glob patterns, e.g. "front_*_martin_moyce") -> why (summary.json metrics_skipped)
+        self.skipped: dict[str, str] = {}
+
+    @classmethod
+    def scene_values(cls, case: Case) -> dict[str, SceneValue]:
+        """The scene quantities the references depend on that the analysis section may state (none by default)."""
+        return {}
+
+    @classmethod
+    def analysis_conflicts(cls, case: Case) -> list[str]:
+        """Where the case's analysis section contradicts its geometry (``wcmps validate`` warns; the run notes it)."""
+        return [m for v in cls.scene_values(case).values() if (m := v.conflict()) is not None]
+
+    def skip(self, metrics: str, reason: str) -> None:
+        """Leave out the metrics whose names match the glob pattern ``metrics``: their reference does not apply."""
+        self.skipped.setdefault(metrics, reason)
+
+    def applies(self, metrics: str) -> bool:
+        """The metrics of the pattern ``metrics`` are computed (not skipped)."""
+        return metrics not in self.skipped
 
     def series(self) -> dict[str, np.ndarray]:
         a = np.array(self.rows, float).reshape(-1, len(self.columns))

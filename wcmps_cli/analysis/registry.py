@@ -57,3 +57,8 @@ def probe_class(kind: str) -> type[Probe]:
 def make_probe(case: Case) -> Probe | None:
     """The probe of the case's ``analysis`` (None when the case has none)."""
     return probe_class(case.analysis.kind)(case) if case.analysis is not None else None
+
+
+def analysis_conflicts(case: Case) -> list[str]:
+    """Where the case's analysis section contradicts its geometry (empty without an analysis section)."""
+    return probe_class(case.analysis.kind).analysis_conflicts(case) if case.analysis is not None else []
