@@ -4,6 +4,11 @@ Each model's ``kind`` literal names the probe that analyses the run (the ``kind`
 attribute of the probe in ``wcmps_cli/analysis/benchmarks/``).  A new benchmark adds its
 model here and to the :data:`Analysis` union.  Like every case model, these forbid
 unknown keys and are frozen; units are SI and stated in each field's description.
+
+A field that describes the scene (a column's size, a water depth, the gate's position) may be
+left out: the probe reads it from the geometry.  Given, it is checked against the geometry:
+where they differ (beyond 1 % or dl/2) ``wcmps validate`` warns and the run uses the
+geometry's value (``wcmps_cli/analysis/applicability.py``).
 """
 
 from __future__ import annotations
@@ -27,8 +32,12 @@ class DamBreakAnalysis(Strict):
     """Water column collapse: surge front and residual height against Martin & Moyce (1952)."""
 
     kind: Literal["dam_break"] = "dam_break"
-    column_width: float = Field(gt=0.0, description="initial column width a [m] (Martin & Moyce's a)")
-    column_height: float = Field(gt=0.0, description="initial column height H0 = n^2 a [m]")
+    column_width: float | None = Field(
+        None, gt=0.0, description="initial column width a [m] (Martin & Moyce's a); default: the water block's width"
+    )
+    column_height: float | None = Field(
+        None, gt=0.0, description="initial column height H0 = n^2 a [m]; default: the water block's height"
+    )
 
 
 class BinghamPoiseuilleAnalysis(Strict):
@@ -48,8 +57,12 @@ class GranularCollapseAnalysis(Strict):
     """Dry granular column collapse: profiles, front, height, runout vs the scaling laws."""
 
     kind: Literal["granular_collapse"] = "granular_collapse"
-    column_length: float = Field(gt=0.0, description="initial column length L_i from the back wall [m]")
-    column_height: float = Field(gt=0.0, description="initial column height H_i [m]")
+    column_length: float | None = Field(
+        None, gt=0.0, description="initial column length L_i from the back wall [m]; default: the block's width"
+    )
+    column_height: float | None = Field(
+        None, gt=0.0, description="initial column height H_i [m]; default: the block's height"
+    )
     profile_times: list[float] = Field(
         default_factory=lambda: [1.0, 2.0, 3.0],
         description="times of the h(x) snapshots in units of Tc = sqrt(H_i/g) [-]",
@@ -72,9 +85,18 @@ class ErosionalDamBreakAnalysis(Strict):
     """Dam break over a mobile bed (Fraccarollo & Capart 2002): water surface and bed profiles, front, scour."""
 
     kind: Literal["erosional_dam_break"] = "erosional_dam_break"
-    gate_x: float = Field(description="x of the dam (gate face) [m]")
-    water_depth: float = Field(gt=0.0, description="initial water depth h0 above the bed in the reservoir [m]")
-    bed_thickness: float = Field(gt=0.0, description="initial bed thickness [m]")
+    gate_x: float | None = Field(None, description="x of the dam (gate face) [m]; default: geometry.gate.x")
+    water_depth: float | None = Field(
+        None,
+        gt=0.0,
+        description="initial water depth h0 above the bed in the reservoir [m]; default: the reservoir block's top "
+        "above the bed's",
+    )
+    bed_thickness: float | None = Field(
+        None,
+        gt=0.0,
+        description="initial bed thickness [m]; default: the top of the sediment blocks above the floor (0: no bed)",
+    )
     profile_times: list[float] = Field(
         default_factory=lambda: [0.25, 0.5, 0.75, 1.0], description="times of the profile snapshots [s]"
     )
@@ -99,7 +121,7 @@ class GranularHeapAnalysis(Strict):
         gt=0.0,
         lt=90.0,
         description="reference angle of the material [deg]; default: its friction angle (Herschel-Bulkley) "
-        "or atan(mu_s) (mu(I))",
+        "or atan(mu_s) (mu(I)); a value more than 1 % from the material's own is a warning and the material's is used",
     )
 
 
