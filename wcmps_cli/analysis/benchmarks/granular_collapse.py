@@ -4,6 +4,13 @@ Reference: the published scaling laws of ``granular_collapse_scaling_laws.csv`` 
 section 3.5): runout R = (L_f - L_i)/L_i = 1.8 a (Lajeunesse 2005) and 1.2 a (Lube 2005), and
 H_f = H_i for a < 0.7 (Lajeunesse), a = H_i/L_i; times in units of Tc = sqrt(H_i/g).
 
+The laws are dimensionless: each is evaluated at the scene's own a, the column (L_i, H_i) being the
+scene's (the case's one block, on the floor against the back wall; ``analysis.column_length`` and
+``column_height``, where given, are checked against it).  A law with no row of the table at that a
+(Lube's runout for 1.8 <= a < 2.8) is left out (``metrics_skipped``), and so is every law when the scene
+is not a granular column released on a dry floor against the back wall (more material, an obstacle, a
+gate away from the column's face, a material without friction, gravity not vertical).
+
 Outputs and metrics: see :class:`GranularCollapseProbe` (front, height and free-surface
 profiles; runout and final-height errors, stopping time, final speeds).
 """
@@ -20,9 +27,39 @@ from ...config.analysis import GranularCollapseAnalysis
 from ...config.models import Case
 from ...state import N_MATERIAL_KINDS, ParticleState
 from .. import references
+from ..applicability import SceneValue, find_column, friction_angle, length_tolerance, matches
 from ..metrics import STRAYS, kth_largest
 from ..plotting import pyplot, save_figure
 from ..probe import Probe
+
+# the metric groups (glob patterns of their names) of each law, with the law's source and quantity in the table
+RUNOUT_LAJ, RUNOUT_LUBE, HEIGHT_LAJ = "runout_*lajeunesse*", "runout_*lube*", "final_height_error_lajeunesse"
+LAWS = ((RUNOUT_LAJ, "Lajeunesse2005", "R"), (RUNOUT_LUBE, "Lube2005", "R"), (HEIGHT_LAJ, "Lajeunesse2005", "H_f/L_i"))
+
+
+def _law_rows(source: str, quantity: str) -> list[tuple[float, float, float, float]]:
+    """(a_low, a_high, coef, exponent) of the scaling-law table's linear and power rows of ``source``, ``quantity``."""
+    c = references.load("granular_collapse_scaling_laws").columns
+
+    def num(col: str, k: int, empty: float) -> float:
+        v = c[col][k]
+        return float(v) if v != "" else empty
+
+    return [
+        (num("a_low", k, 0.0), num("a_high", k, math.inf), num("coef", k, math.nan), num("exponent", k, 1.0))
+        for k in range(len(c["source"]))
+        if c["source"][k].startswith(source)
+        and c["quantity"][k] == quantity
+        and c["law_form"][k] in ("linear", "power")
+    ]
+
+
+def scaling_law(source: str, quantity: str, a: float) -> float:
+    """quantity(a) from the scaling-law table row of ``source`` whose a-range holds a (NaN if none)."""
+    for lo, hi, coef, exponent in _law_rows(source, quantity):
+        if lo <= a < hi:
+            return coef * a**exponent
+    return float("nan")
 
 
 class GranularCollapseProbe(Probe):
@@ -50,7 +87,15 @@ class GranularCollapseProbe(Probe):
 
     def __init__(self, case: Case):
         super().__init__(case)
-        self.tc = math.sqrt(self.cfg.column_height / self.g)
+        scene = self.scene_values(case)
+        self.li, self.hi = scene["column_length"].value, scene["column_height"].value
+        if self.li is None or self.hi is None:
+            raise ValueError(
+                "granular_collapse analysis: the scene has no rectangular block to take the column from; "
+                "give analysis.column_length and analysis.column_height"
+            )
+        self._check_laws(case)
+        self.tc = math.sqrt(self.hi / self.g)
         self.edges = np.arange(self.x0, case.domain.hi[0] + 0.5 * self.dl, self.dl)
         self.targets = [T * self.tc for T in self.cfg.profile_times]
         self.profiles: dict[str, np.ndarray] = {}
@@ -83,35 +128,54 @@ class GranularCollapseProbe(Probe):
             if key not in self.profiles and t >= target * (1 - 1e-9):
                 self.profiles[key] = self.final
 
-    def _law(self, source: str, quantity: str, a: float) -> float:
-        """quantity(a) from the scaling-law table row of ``source`` whose a-range holds a (NaN if none)."""
-        c = references.load("granular_collapse_scaling_laws").columns
+    @classmethod
+    def scene_values(cls, case: Case) -> dict[str, SceneValue]:
+        """The column's length L_i and height H_i: the first rectangular block."""
+        col, _ = find_column(case)
+        dl, cfg = case.numerics.dl, case.analysis
+        w, h = (col.width, col.height) if col is not None else (None, None)
+        where = col.where if col is not None else "the column"
+        return {
+            "column_length": SceneValue(
+                "column_length", w, cfg.column_length, length_tolerance(w or 0.0, dl), f"the width of {where}"
+            ),
+            "column_height": SceneValue(
+                "column_height", h, cfg.column_height, length_tolerance(h or 0.0, dl), f"the height of {where}"
+            ),
+        }
 
-        def num(col: str, k: int, empty: float) -> float:
-            v = c[col][k]
-            return float(v) if v != "" else empty
-
-        for k in range(len(c["source"])):
-            if (
-                c["source"][k].startswith(source)
-                and c["quantity"][k] == quantity
-                and c["law_form"][k] in ("linear", "power")
-                and num("a_low", k, 0.0) <= a < num("a_high", k, math.inf)
-            ):
-                return num("coef", k, math.nan) * a ** num("exponent", k, 1.0)
-        return float("nan")
+    def _check_laws(self, case: Case) -> None:
+        """Skip the laws that do not hold for this scene (its form, or its aspect ratio outside a law's range)."""
+        col, problems = find_column(case)
+        if col is not None and friction_angle(case.materials[col.block.material]) is None:
+            problems.append(f"the material of {col.where} has no friction angle")
+        gate = case.geometry.gate
+        face = self.x0 + self.li
+        if gate is not None and not matches(gate.x, face, 0.5 * self.dl):
+            problems.append(f"the gate (x = {gate.x:g} m) is not at the column's face (x = {face:g} m)")
+        if problems:
+            why = (
+                "; ".join(problems)
+                + " (the laws are for a granular column released on a dry floor against the back wall)"
+            )
+            for group, _, _ in LAWS:
+                self.skip(group, why)
+        a = self.hi / self.li
+        for group, source, quantity in LAWS:
+            if not math.isfinite(scaling_law(source, quantity, a)):
+                ranges = ", ".join(f"[{lo:g}, {hi:g})" for lo, hi, _, _ in _law_rows(source, quantity))
+                self.skip(
+                    group, f"no {source} law of {quantity} holds at a = H_i/L_i = {a:.3g} (its rows: a in {ranges})"
+                )
 
     def metrics(self) -> dict[str, float]:
         d = self.series()
         if len(d["t"]) < 2:
             return {}
-        li, hi = self.cfg.column_length, self.cfg.column_height
+        li, hi = self.li, self.hi
         a = hi / li
         lf, hf = d["front_x"][-1], d["max_height"][-1]
         r = (lf - li) / li
-        r_laj = self._law("Lajeunesse2005", "R", a)
-        r_lube = self._law("Lube2005", "R", a)
-        h_laj = self._law("Lajeunesse2005", "H_f/L_i", a) * li
         # stopping time: from then on the front stays within dl/2 of its final position
         moving = np.nonzero(np.abs(d["front_x"] - lf) > 0.5 * self.dl)[0]
         if not moving.size:
@@ -125,28 +189,37 @@ class GranularCollapseProbe(Probe):
             k = int(np.searchsorted(d["t"], target * (1 - 1e-9)))
             if k < d["t"].size:
                 at_profiles[f"runout_R_T{T:g}"] = float((d["front_x"][k] - li) / li)
-        return {
-            "aspect_ratio": a,
-            "runout_R": r,
-            **at_profiles,
-            "runout_R_lajeunesse_1.8a": r_laj,
-            "runout_R_lube_1.2a": r_lube,
-            "runout_error_lajeunesse": abs(r - r_laj) / r_laj,
-            "runout_error_lube": abs(r - r_lube) / r_lube,
-            "final_height_over_Hi": hf / hi,
-            "final_height_over_Li": hf / li,
-            "final_height_error_lajeunesse": abs(hf - h_laj) / h_laj,
-            "stop_time_over_Tc": t_stop / self.tc,
-            "end_time_over_Tc": d["t"][-1] / self.tc,
-            "final_front_speed_over_sqrt_gHi": float(
-                np.gradient(d["front_x"], d["t"])[-5:].mean() / math.sqrt(self.g * hi)
-            ),
-            "final_max_speed_over_sqrt_gHi": float(d["max_speed"][-1] / math.sqrt(self.g * hi)),
-        }
+        out = {"aspect_ratio": a, "runout_R": r, **at_profiles}
+        laj, lube = self.applies(RUNOUT_LAJ), self.applies(RUNOUT_LUBE)
+        r_laj, r_lube = scaling_law("Lajeunesse2005", "R", a), scaling_law("Lube2005", "R", a)
+        if laj:
+            out["runout_R_lajeunesse_1.8a"] = r_laj
+        if lube:
+            out["runout_R_lube_1.2a"] = r_lube
+        if laj:
+            out["runout_error_lajeunesse"] = abs(r - r_laj) / r_laj
+        if lube:
+            out["runout_error_lube"] = abs(r - r_lube) / r_lube
+        out["final_height_over_Hi"] = hf / hi
+        out["final_height_over_Li"] = hf / li
+        if self.applies(HEIGHT_LAJ):
+            h_laj = scaling_law("Lajeunesse2005", "H_f/L_i", a) * li
+            out["final_height_error_lajeunesse"] = abs(hf - h_laj) / h_laj
+        out.update(
+            {
+                "stop_time_over_Tc": t_stop / self.tc,
+                "end_time_over_Tc": d["t"][-1] / self.tc,
+                "final_front_speed_over_sqrt_gHi": float(
+                    np.gradient(d["front_x"], d["t"])[-5:].mean() / math.sqrt(self.g * hi)
+                ),
+                "final_max_speed_over_sqrt_gHi": float(d["max_speed"][-1] / math.sqrt(self.g * hi)),
+            }
+        )
+        return out
 
     def convergence_series(self):
         d = self.series()
-        li, hi = self.cfg.column_length, self.cfg.column_height
+        li, hi = self.li, self.hi
         runout = (d["front_x"] - li) / li
         return {
             "runout": (d["t"], runout, max(float(runout.max()), 1e-12)),
@@ -171,14 +244,16 @@ class GranularCollapseProbe(Probe):
         paths.append(path)
         plt = pyplot()
         d = self.series()
-        li, hi = self.cfg.column_length, self.cfg.column_height
+        li, hi = self.li, self.hi
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
         for k, h in cols.items():
             ax1.plot(xc / li, h / li, label=k)
-        for name, coef in (
-            ("Lajeunesse 1.8a", self._law("Lajeunesse2005", "R", hi / li)),
-            ("Lube 1.2a", self._law("Lube2005", "R", hi / li)),
+        for name, coef, group in (
+            ("Lajeunesse 1.8a", scaling_law("Lajeunesse2005", "R", hi / li), RUNOUT_LAJ),
+            ("Lube 1.2a", scaling_law("Lube2005", "R", hi / li), RUNOUT_LUBE),
         ):
+            if not self.applies(group):
+                continue
             ax1.axvline(1.0 + coef, ls="--", lw=0.8, color="grey")
             ax1.text(1.0 + coef, 0.9 * hi / li, name, rotation=90, fontsize=7)
         ax1.set_xlabel("x / L_i")
