@@ -20,7 +20,7 @@ set: [numerics.dl=0.01, materials.pvc_bed.erosion=null]
 variants:
   - name: wall_floor
     set: ["domain.lo=[0.0, 0.05]", "materials={water: {density: 1000.0, rheology: {model: newtonian, viscosity: 1.0e-3}}}",
-          "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+          "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]", analysis.bed_thickness=null]
   - name: rigid_bed
     set: ["materials.pvc_bed.rheology={model: herschel_bulkley, consistency: 1.5, yield_stress: {friction_angle: 27.0}, papanastasiou_m: 50.0, mu_max: 100.0}", materials.pvc_bed.rheology.yield_stress.cohesion=1.0e5, materials.pvc_bed.rheology.mu_max=1.0e4,
           numerics.viscous_integration=implicit]

@@ -21,7 +21,7 @@ set: [numerics.dl=0.01]
 variants:
   - name: wall_floor
     set: ["domain.lo=[0.0, 0.05]", "materials={water: {density: 1000.0, rheology: {model: newtonian, viscosity: 1.0e-3}}}",
-          "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+          "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]", analysis.bed_thickness=null]
   - name: no_erosion
     set: [materials.pvc_bed.erosion=null]
   - name: held_everywhere

@@ -9,6 +9,6 @@ base: ../erosional_dambreak_fraccarollo2002.yaml
 variants:
   - name: wall_floor
     set: ["domain.lo=[0.0, 0.05]", "materials={water: {density: 1000.0, rheology: {model: newtonian, viscosity: 1.0e-3}}}",
-          "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+          "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]", analysis.bed_thickness=null]
 resolutions: [0.01, 0.005, 0.0025]
 columns: [front_over_ritter_t0.25, front_over_ritter_t0.5, front_over_ritter_t0.75, front_over_ritter_t1]

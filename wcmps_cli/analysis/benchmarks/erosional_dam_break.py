@@ -4,6 +4,13 @@ Reference: Ritter's dry-bed front, 2 sqrt(g h0) (t - t_release) beyond the gate,
 (docs/validation.md section 1); the bed and water-surface profiles at ``profile_times`` are written for
 comparison with the experiment.
 
+The dam (the gate, or the reservoir's face without one), the water depth h0 (the reservoir block's top
+above the bed's) and the bed thickness (the sediment blocks' top above the floor, 0 without a bed) are
+the scene's; ``analysis.gate_x``, ``water_depth`` and ``bed_thickness``, where given, are checked against
+it.  Ritter's front takes the scene's own h0; it is left out (``metrics_skipped``) where the scene is not
+a dam break on a dry, flat bed (water downstream of the dam, a bed that is not flat, an obstacle, gravity
+not vertical, no water block upstream of the dam), and the scour where there is no flat bed.
+
 Series (``erosional_dam_break_series.csv``): t [s], front_x (front beyond the gate [m], the
 3rd-largest water x), ritter_x [m], scour_at_gate (bed lowering in the two strips either side of
 the dam [m]), n_water, n_sediment, px_water, px_sediment (x-momentum per unit width [kg/s]) and
@@ -28,9 +35,34 @@ import numpy as np
 from ...config.analysis import ErosionalDamBreakAnalysis
 from ...config.models import Case
 from ...state import Kind, ParticleState
+from ..applicability import (
+    Column,
+    SceneValue,
+    blocks_of,
+    gravity_problem,
+    label,
+    length_tolerance,
+    matches,
+)
 from ..metrics import STRAYS, kth_largest, layer_depths
 from ..plotting import pyplot, save_figure
 from ..probe import Probe, phase_density
+
+RITTER, SCOUR = "front_*ritter*", "scour_at_gate_*"  # the metric groups a scene may leave without a reference
+
+
+def reservoir(case: Case) -> Column | None:
+    """The reservoir: the first rectangular water block upstream of the gate (the first one if there is no gate)."""
+    gate, tol = case.geometry.gate, 0.5 * case.numerics.dl
+    for k, b in blocks_of(case, "fluid"):
+        if b.polygon is None and (gate is None or b.hi[0] <= gate.x + tol):
+            return Column(k, b)
+    return None
+
+
+def bed_top(case: Case) -> float:
+    """y of the bed's top: the highest sediment block's top (the floor, domain.lo[1], without sediment) [m]."""
+    return max((b.box[1][1] for _, b in blocks_of(case, "sediment")), default=case.domain.lo[1])
 
 
 class ErosionalDamBreakProbe(Probe):
@@ -55,31 +87,100 @@ class ErosionalDamBreakProbe(Probe):
 
     def __init__(self, case: Case):
         super().__init__(case)
+        scene = self.scene_values(case)
+        self.gate_x, self.h0 = scene["gate_x"].value, scene["water_depth"].value
+        self.bed_thickness = scene["bed_thickness"].value
+        if self.gate_x is None or self.h0 is None:
+            raise ValueError(
+                "erosional_dam_break analysis: the scene has no rectangular water block upstream of the dam to take "
+                "the dam and the water depth from; give analysis.gate_x and analysis.water_depth"
+            )
+        self._check_references(case)
         # strips a whole number of spacings wide, so each holds the same lattice columns at t = 0;
         # a remainder narrower than one strip at the far end is left out
         self.width = self.STRIP * self.dl
         self.n_strips = max(1, int((case.domain.hi[0] - self.x0) / self.width + 1e-9))
         self.xc = self.x0 + (np.arange(self.n_strips) + 0.5) * self.width
-        self.ritter_speed = 2.0 * math.sqrt(self.g * self.cfg.water_depth)
-        self.at_gate = np.abs(self.xc - self.cfg.gate_x) < self.width  # the two strips either side of the dam
+        self.ritter_speed = 2.0 * math.sqrt(self.g * self.h0)
+        self.at_gate = np.abs(self.xc - self.gate_x) < self.width  # the two strips either side of the dam
         self.profiles: dict[float, tuple[float, np.ndarray, np.ndarray]] = {}
         gate = case.geometry.gate
         self.t_release = gate.start_time if gate is not None else 0.0  # Ritter's front starts when the lift does
         # particle masses per unit width [kg/m]: rho0 dl^2 (2-D)
         self.m_water = phase_density(case, "fluid") * self.dl**2
         self.m_sediment = phase_density(case, "sediment", default=0.0) * self.dl**2  # 0: a rigid-floor control run
-        self.u_mobile = self.MOBILE * math.sqrt(self.g * self.cfg.water_depth)
+        self.u_mobile = self.MOBILE * math.sqrt(self.g * self.h0)
         # sediment ahead of the water: start positions (by pid) and the largest displacement before the water came
         self.sed_start: np.ndarray | None = None  # (n_sediment, 2) [m], in pid order
         self.ahead_disp = np.zeros(0)  # (n_sediment,) largest displacement while ahead of the water [m]
         self.reached = np.zeros(0, bool)  # the water's leading edge has come within AHEAD dl
 
+    @classmethod
+    def scene_values(cls, case: Case) -> dict[str, SceneValue]:
+        """The dam's x, the water depth over the bed in the reservoir and the bed's thickness, from the geometry."""
+        dl, cfg, gate = case.numerics.dl, case.analysis, case.geometry.gate
+        res, top = reservoir(case), bed_top(case)
+        if gate is not None:
+            dam, dam_where = gate.x, "geometry.gate.x"
+        else:
+            dam, dam_where = (
+                (res.block.hi[0], f"the right face of {res.where}") if res is not None else (None, "the dam")
+            )
+        depth = res.block.hi[1] - top if res is not None and res.block.hi[1] > top else None
+        thick = top - case.domain.lo[1]
+        depth_where = f"the top of {res.where} above the bed's" if res is not None else "the water depth"
+        bed_where = "the sediment blocks' top above the floor" if thick > 0 else "the bed (the scene has no sediment)"
+        return {
+            "gate_x": SceneValue("gate_x", dam, cfg.gate_x, 0.5 * dl, dam_where),
+            "water_depth": SceneValue(
+                "water_depth", depth, cfg.water_depth, length_tolerance(depth or 0.0, dl), depth_where
+            ),
+            "bed_thickness": SceneValue(
+                "bed_thickness", thick, cfg.bed_thickness, length_tolerance(thick, dl), bed_where
+            ),
+        }
+
+    def _check_references(self, case: Case) -> None:
+        """Skip Ritter's front where the scene is not a dam break on a dry flat bed, the scour where there is no bed."""
+        tol = 0.5 * self.dl
+        ritter, flat = [], []
+        if reservoir(case) is None:
+            ritter.append("the scene has no rectangular water block upstream of the dam")
+        wet = [label(k, b) for k, b in blocks_of(case, "fluid") if b.box[1][0] > self.gate_x + tol]
+        if wet:
+            ritter.append(f"water lies downstream of the dam ({', '.join(wet)}): the bed there is not dry")
+        beds = blocks_of(case, "sediment")
+        if beds:
+            (x_lo, _), (x_hi, _) = case.domain.lo, case.domain.hi
+            tops = [b.box[1][1] for _, b in beds]
+            if (
+                any(b.polygon is not None for _, b in beds)
+                or max(tops) - min(tops) > tol
+                or not matches(min(b.box[0][0] for _, b in beds), x_lo, tol)
+                or not matches(max(b.box[1][0] for _, b in beds), x_hi, tol)
+            ):
+                flat.append("the bed is not flat (its blocks are not rectangles of one top across the tank)")
+        if case.geometry.particles:
+            flat.append("material is read from a file (geometry.particles)")
+        if case.geometry.obstacles:
+            ritter.append("an obstacle stands in the tank (" + ", ".join(o.name for o in case.geometry.obstacles) + ")")
+        if (g := gravity_problem(case)) is not None:
+            flat.append(g)
+        if ritter or flat:
+            self.skip(
+                RITTER, "; ".join(ritter + flat) + " (Ritter's front is that of water released on a dry flat bed)"
+            )
+        if not self.bed_thickness or self.bed_thickness <= 0.0:
+            self.skip(SCOUR, "the scene has no sediment bed")
+        elif flat:
+            self.skip(SCOUR, "; ".join(flat) + " (the scour is measured from a flat bed's top)")
+
     def sample(self, t: float, s: ParticleState) -> None:
         water = s.kind == Kind.FLUID
         xw = s.x[water, 0]
-        front = kth_largest(xw, STRAYS) + 0.5 * self.dl - self.cfg.gate_x
+        front = kth_largest(xw, STRAYS) + 0.5 * self.dl - self.gate_x
         bed, depth = layer_depths(s.x, s.kind, self.x0, self.n_strips, self.width, self.dl)
-        scour = self.cfg.bed_thickness - float(bed[self.at_gate].mean())
+        scour = (self.bed_thickness or 0.0) - float(bed[self.at_gate].mean())
         sed = s.kind == Kind.SEDIMENT
         mobile = np.hypot(s.v[sed, 0], s.v[sed, 1]) > self.u_mobile
         self.rows.append(
@@ -98,7 +199,7 @@ class ErosionalDamBreakProbe(Probe):
         for target in self.cfg.profile_times:
             if target not in self.profiles and t >= target * (1 - 1e-9):
                 self.profiles[target] = (t, self.y0 + bed, self.y0 + bed + depth)
-        self._track_ahead(s, front + self.cfg.gate_x)
+        self._track_ahead(s, front + self.gate_x)
 
     def _track_ahead(self, s: ParticleState, water_edge: float) -> None:
         """Largest displacement of each sediment particle while it lies more than AHEAD dl beyond the water."""
@@ -145,29 +246,34 @@ class ErosionalDamBreakProbe(Probe):
         if len(d["t"]) < 2:
             return {}
         out: dict[str, float] = {}
+        ritter, scour = self.applies(RITTER), self.applies(SCOUR)
         for target in self.cfg.profile_times:
             k = int(np.searchsorted(d["t"], target * (1 - 1e-9)))
             if k < len(d["t"]):
                 out[f"front_m_t{target:g}"] = float(d["front_x"][k])
-                out[f"front_over_ritter_t{target:g}"] = float(d["front_x"][k] / d["ritter_x"][k])
-                out[f"scour_at_gate_m_t{target:g}"] = float(d["scour_at_gate"][k])
+                if ritter:
+                    out[f"front_over_ritter_t{target:g}"] = float(d["front_x"][k] / d["ritter_x"][k])
+                if scour:
+                    out[f"scour_at_gate_m_t{target:g}"] = float(d["scour_at_gate"][k])
                 # share of the material's x-momentum carried by the grains, and the mobilised bed area
                 out[f"sediment_momentum_share_t{target:g}"] = float(
                     d["px_sediment"][k] / max(d["px_water"][k] + d["px_sediment"][k], 1e-30)
                 )
                 out[f"mobile_sediment_m2_t{target:g}"] = float(d["mobile_sediment"][k])
         moving = d["t"] > 0.0
-        out["front_minus_ritter_max_m"] = float((d["front_x"] - d["ritter_x"])[moving].max())
         late = d["t"] >= 0.25 * d["t"][-1]
-        if late.sum() >= 2:
-            out["front_speed_over_ritter"] = float(
-                np.polyfit(d["t"][late], d["front_x"][late], 1)[0] / self.ritter_speed
-            )
+        if ritter:
+            out["front_minus_ritter_max_m"] = float((d["front_x"] - d["ritter_x"])[moving].max())
+            if late.sum() >= 2:
+                out["front_speed_over_ritter"] = float(
+                    np.polyfit(d["t"][late], d["front_x"][late], 1)[0] / self.ritter_speed
+                )
         # particles carry a fixed mass (rho0 dl^2 per unit width), so mass is the particle count of each phase
         out["mass_change_water"] = float(d["n_water"][-1] / d["n_water"][0] - 1.0)
         if d["n_sediment"][0] > 0:  # a wall-floor control run has no bed
             out["mass_change_sediment"] = float(d["n_sediment"][-1] / d["n_sediment"][0] - 1.0)
-        out["scour_at_gate_max_m"] = float(d["scour_at_gate"].max())
+        if scour:
+            out["scour_at_gate_max_m"] = float(d["scour_at_gate"].max())
         if self.ahead_disp.size:
             # sediment the water had not reached: its largest displacement before it came [dl]; issue bound 0.5
             out["ahead_sediment_max_displacement_over_dl"] = float(self.ahead_disp.max() / self.dl)
@@ -181,13 +287,14 @@ class ErosionalDamBreakProbe(Probe):
         depth), so the study compares them between spacings like the time series.
         """
         d = self.series()
-        out = {
-            "front": (d["t"], d["front_x"], max(float(d["ritter_x"].max()), 1e-12)),
-            "scour_at_gate": (d["t"], d["scour_at_gate"], self.cfg.bed_thickness),
-        }
+        bed = self.applies(SCOUR)  # a flat bed to scale the scour and the bed profiles by
+        out = {"front": (d["t"], d["front_x"], max(float(d["ritter_x"].max()), 1e-12))}
+        if bed:
+            out["scour_at_gate"] = (d["t"], d["scour_at_gate"], self.bed_thickness)
         for target, (_, zb, eta) in sorted(self.profiles.items()):
-            out[f"bed_t{target:g}"] = (self.xc, zb, self.cfg.bed_thickness)
-            out[f"surface_t{target:g}"] = (self.xc, eta, self.cfg.water_depth)
+            if bed:
+                out[f"bed_t{target:g}"] = (self.xc, zb, self.bed_thickness)
+            out[f"surface_t{target:g}"] = (self.xc, eta, self.h0)
         return out
 
     def write(self, run_dir: Path) -> list[Path]:
@@ -214,15 +321,17 @@ class ErosionalDamBreakProbe(Probe):
             t, zb, eta = self.profiles[k]
             ax.fill_between(self.xc, self.y0, zb, color="tan", label="bed")
             ax.fill_between(self.xc, zb, eta, color="lightblue", label="water")
-            ax.axvline(self.cfg.gate_x, ls=":", color="grey")
+            ax.axvline(self.gate_x, ls=":", color="grey")
             ax.set_ylabel("y [m]")
             ax.set_title(f"t = {t:.3g} s", fontsize=8)
         axes[0].legend(fontsize=7)
         d = self.series()
         ax = axes[-1]
         ax.plot(d["t"], d["front_x"], "k-", label="front - x_gate")
-        ax.plot(d["t"], d["ritter_x"], "k--", label="Ritter 2 sqrt(g h0) t")
-        ax.plot(d["t"], 10 * d["scour_at_gate"], "r-", label="10 x scour at gate")
+        if self.applies(RITTER):
+            ax.plot(d["t"], d["ritter_x"], "k--", label="Ritter 2 sqrt(g h0) t")
+        if self.applies(SCOUR):
+            ax.plot(d["t"], 10 * d["scour_at_gate"], "r-", label="10 x scour at gate")
         ax.set_xlabel("t [s]")
         ax.set_ylabel("[m]")
         ax.legend(fontsize=7)
@@ -249,11 +358,12 @@ class ErosionalDamBreakProbe(Probe):
             d = pr.series()
             axes[-1].plot(d["t"], d["front_x"], "-", color=c, label=label)
         for ax, k in zip(axes, keys):
-            ax.axvline(probes[-1].cfg.gate_x, ls=":", color="grey")
+            ax.axvline(probes[-1].gate_x, ls=":", color="grey")
             ax.set_ylabel("y [m]")
             ax.set_title(f"t = {k:g} s: bed z_b (solid), water surface (dashed)", fontsize=8)
         d = probes[-1].series()
-        axes[-1].plot(d["t"], d["ritter_x"], "k:", label="Ritter 2 sqrt(g h0) t")
+        if probes[-1].applies(RITTER):
+            axes[-1].plot(d["t"], d["ritter_x"], "k:", label="Ritter 2 sqrt(g h0) t")
         axes[-1].set_xlabel("t [s]")
         axes[-1].set_ylabel("front - x_gate [m]")
         axes[0].legend(fontsize=7)
