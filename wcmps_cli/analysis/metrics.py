@@ -45,14 +45,20 @@ def relative_l2(value: np.ndarray, reference: np.ndarray) -> float:
     return float(np.sqrt(np.sum((value - reference) ** 2)) / den) if den > 0 else float("nan")
 
 
-def rest_metrics(d: dict[str, np.ndarray], settle_time: float, u_scale: float) -> dict[str, float]:
-    """Pressure error (mean over t >= settle_time, and final) and largest spurious speed of a state at rest."""
+def rest_metrics(
+    d: dict[str, np.ndarray], settle_time: float, u_scale: float, pressure: bool = True
+) -> dict[str, float]:
+    """Pressure error (mean over t >= settle_time, and final; left out unless ``pressure``) and largest spurious speed
+    of a state at rest."""
     late = d["t"] >= settle_time
     if not late.any():
         return {}
-    return {
+    errors = {
         "pressure_l2_rel": float(d["pressure_l2_rel"][late].mean()),
         "pressure_l2_rel_final": float(d["pressure_l2_rel"][-1]),
+    }
+    return {
+        **(errors if pressure else {}),
         "max_speed": float(d["max_speed"][late].max()),
         "max_speed_over_sqrt_gH": float(d["max_speed"][late].max() / u_scale),
     }

@@ -10,6 +10,11 @@ Metrics on the last sample (docs/validation.md section 3.6): ``u_l2_rel``, ``u_l
 and exact plug half-widths and ``plug_width_error`` = |y0_fit - y0|/h, ``u_plug_rel_error``,
 the same with the no-slip plane on the wall row (``*_wall_row``) and, for bi-viscosity,
 ``u_l2_rel_vs_regularised`` and ``regularisation_l2_rel``.
+
+The analytic profile holds for a slug that fills the channel between the bottom and top walls, driven
+along x by gravity[0] > 0 (gravity[1] = 0), with the analysed section inside the slug, more than re from
+its ends at t = 0; otherwise the comparisons with it (``u_*``, ``plug_*``) are left out
+(``metrics_skipped``), and ``wcmps validate`` warns of a section outside the slug.
 """
 
 from __future__ import annotations
@@ -23,9 +28,27 @@ from ...config.analysis import BinghamPoiseuilleAnalysis
 from ...config.models import Case, HerschelBulkley
 from ...state import N_MATERIAL_KINDS, ParticleState
 from .. import analytic
+from ..applicability import blocks_of, matches
 from ..metrics import relative_l2
 from ..plotting import pyplot, save_figure
 from ..probe import Probe
+
+PROFILE, PLUG = "u_*", "plug_*"  # the comparisons with the analytic profile
+
+
+def section_problem(case: Case) -> str | None:
+    """Why the analysed section [x_lo, x_hi] is not inside the slug, more than re from its ends (None when it is)."""
+    cfg, re = case.analysis, case.numerics.re
+    blocks = [b for _, b in blocks_of(case)]
+    if not blocks:
+        return None
+    lo, hi = min(b.box[0][0] for b in blocks), max(b.box[1][0] for b in blocks)
+    if cfg.x_lo < cfg.x_hi and lo + re <= cfg.x_lo and cfg.x_hi <= hi - re:
+        return None
+    return (
+        f"the analysed section [analysis.x_lo, x_hi] = [{cfg.x_lo:g}, {cfg.x_hi:g}] m is not inside the slug "
+        f"[{lo:g}, {hi:g}] m at more than re = {re:g} m from its ends"
+    )
 
 
 class BinghamPoiseuilleProbe(Probe):
@@ -60,6 +83,29 @@ class BinghamPoiseuilleProbe(Probe):
         self.h = 0.5 * (hi - lo)  # walls at the domain faces, half a spacing beyond the last material row
         self.yc = 0.5 * (hi + lo)
         self.profile = (np.zeros(0), np.zeros(0))
+        problems = [p for p in (section_problem(case),) if p is not None]
+        tol = 0.5 * self.dl
+        rects = [b for _, b in blocks_of(case) if b.polygon is None]
+        if case.geometry.particles or len(rects) != len(case.geometry.blocks) or not rects:
+            problems.append("the slug is not made of rectangular blocks")
+        elif not (matches(min(b.lo[1] for b in rects), lo, tol) and matches(max(b.hi[1] for b in rects), hi, tol)):
+            problems.append(f"the slug does not fill the channel between y = {lo:g} and {hi:g} m")
+        if not (case.geometry.walls.bottom and case.geometry.walls.top):
+            problems.append("the channel lacks its bottom or top wall")
+        if not (case.gravity[0] > 0.0 and case.gravity[1] == 0.0):
+            problems.append(
+                f"gravity [{case.gravity[0]:g}, {case.gravity[1]:g}] m/s^2 does not drive the flow along +x"
+            )
+        if case.geometry.obstacles:
+            problems.append("an obstacle stands in the channel")
+        if problems:
+            why = "; ".join(problems) + " (the reference is the steady profile of a long channel between two walls)"
+            self.skip(PROFILE, why)
+            self.skip(PLUG, why)
+
+    @classmethod
+    def analysis_conflicts(cls, case: Case) -> list[str]:
+        return [p for p in (section_problem(case),) if p is not None]
 
     def _section(self, s: ParticleState):
         m = (s.kind < N_MATERIAL_KINDS) & (s.x[:, 0] >= self.cfg.x_lo) & (s.x[:, 0] <= self.cfg.x_hi)
@@ -77,6 +123,12 @@ class BinghamPoiseuilleProbe(Probe):
         y, u = self.profile
         if y.size == 0:
             return {}
+        counts = {
+            "particles_in_section": int(y.size),
+            "t_nu_over_h2": float(self.rows[-1][0] * self.mu_p / self.rho / self.h**2),
+        }
+        if not self.applies(PROFILE):
+            return counts
         ua = analytic.bingham_poiseuille(y, self.G, self.mu_p, self.tau_y, self.h)
         y0 = self.tau_y / self.G
         y0_fit = analytic.fit_plug_half_width(y, u, self.G, self.mu_p, self.h)
@@ -89,8 +141,7 @@ class BinghamPoiseuilleProbe(Probe):
             "u_plug_rel_error": float(u[np.abs(y) < y0].mean() / ua.max() - 1.0)
             if (np.abs(y) < y0).any()
             else float("nan"),
-            "particles_in_section": int(y.size),
-            "t_nu_over_h2": float(self.rows[-1][0] * self.mu_p / self.rho / self.h**2),
+            **counts,
         }
         # The discrete no-slip plane of the wall-particle model sits on the wall row, dl/2 outside the
         # domain face: the same comparison with h + dl/2 separates that first-order wall error from the rest.

@@ -17,6 +17,11 @@ where h is within ``slope_band`` of its maximum), ``slope_minus_friction_deg``, 
 ``max_speed_final_over_sqrt_gH``; and the stresses of the last sample against the overburden
 (:meth:`GranularHeapProbe.stress_state`: ``vertical_stress_l2_rel``, ``p_eff_l2_rel``,
 ``p_eff_over_mean_stress``, ``lateral_stress_ratio``).
+
+The friction angle is the scene's: the material's own (``analysis.friction_angle``, where given, is
+checked against it and used for a material without one).  The slope is compared with it, and the
+stresses with the overburden rho g (h - y), only for one material under vertical gravity; otherwise, or
+for a material without a friction angle, those metrics are left out (``metrics_skipped``).
 """
 
 from __future__ import annotations
@@ -26,9 +31,10 @@ import math
 import numpy as np
 
 from ...config.analysis import GranularHeapAnalysis
-from ...config.models import Case, HerschelBulkley, MuI
+from ...config.models import Case
 from ...params import material_height
 from ...state import N_MATERIAL_KINDS, ParticleState
+from ..applicability import RTOL, SceneValue, friction_angle, gravity_problem
 from ..metrics import relative_l2, strip_tops
 from ..probe import Probe
 
@@ -53,14 +59,12 @@ def surface_slope_deg(x: np.ndarray, dl: float, band: tuple[float, float]) -> fl
 
 
 def reference_angle(case: Case) -> float:
-    """The material's angle [deg]: the friction angle of a Herschel-Bulkley material, atan(mu_s) for mu(I)."""
-    for m in case.materials.values():
-        r = m.rheology
-        if isinstance(r, HerschelBulkley) and r.yield_stress.friction_angle > 0:
-            return r.yield_stress.friction_angle
-        if isinstance(r, MuI):
-            return math.degrees(math.atan(r.mu_s))
-    return float("nan")
+    """The material's angle [deg]: the friction angle of a Herschel-Bulkley material, atan(mu_s) for mu(I) (the first
+    material that has one; NaN if none)."""
+    return next((phi for m in case.materials.values() if (phi := friction_angle(m)) is not None), float("nan"))
+
+
+SLOPE, LITHOSTATIC = "slope_minus_friction_deg", "*_l2_rel"  # against phi; the stresses against the overburden
 
 
 class GranularHeapProbe(Probe):
@@ -75,11 +79,38 @@ class GranularHeapProbe(Probe):
         super().__init__(case)
         self.height = material_height(case)
         self.rho = next(iter(case.materials.values())).density  # the heap's material [kg/m^3]
-        self.phi = self.cfg.friction_angle or reference_angle(case)
+        phi = self.scene_values(case)["friction_angle"].value
+        self.phi = phi if phi is not None else float("nan")
+        used = sorted({b.material for b in case.geometry.blocks} | {ps.material for ps in case.geometry.particles})
+        problems = [f"the scene holds more than one material ({', '.join(used)})"] if len(used) > 1 else []
+        if (g := gravity_problem(case)) is not None:
+            problems.append(g)
+        if problems:
+            why = "; ".join(problems) + " (the references are for one granular material under vertical gravity)"
+            self.skip(SLOPE, why)
+            self.skip(LITHOSTATIC, why)
+        if not math.isfinite(self.phi):
+            self.skip(SLOPE, "the material has no friction angle and analysis.friction_angle is not given")
         self.x_start: np.ndarray | None = None  # positions at t = 0, by pid
         self.x_settle: np.ndarray | None = None  # positions at settle_time, by pid
         self.final_from_start = (float("nan"), float("nan"))
         self.stresses: dict[str, float] = {}
+
+    @classmethod
+    def scene_values(cls, case: Case) -> dict[str, SceneValue]:
+        """The friction angle of the material (the first that has one)."""
+        phi = reference_angle(case)
+        scene = phi if math.isfinite(phi) else None
+        return {
+            "friction_angle": SceneValue(
+                "friction_angle",
+                scene,
+                case.analysis.friction_angle,
+                RTOL * (scene or 0.0),
+                "the material's friction angle",
+                unit="deg",
+            )
+        }
 
     def _material(self, s: ParticleState) -> np.ndarray:
         m = s.kind < N_MATERIAL_KINDS
@@ -129,9 +160,13 @@ class GranularHeapProbe(Probe):
         sv = p[inner] - st[inner, 2]
         sh = p[inner] - st[inner, 0]
 
+        against_overburden = (
+            {"vertical_stress_l2_rel": relative_l2(sv, lith), "p_eff_l2_rel": relative_l2(pe[inner], lith)}
+            if self.applies(LITHOSTATIC)
+            else {}
+        )
         return {
-            "vertical_stress_l2_rel": relative_l2(sv, lith),
-            "p_eff_l2_rel": relative_l2(pe[inner], lith),
+            **against_overburden,
             "p_eff_over_mean_stress": float(pe[inner].sum() / p[inner].sum()) if p[inner].sum() > 0 else float("nan"),
             "lateral_stress_ratio": float(sh.sum() / sv.sum()) if sv.sum() > 0 else float("nan"),
         }
@@ -149,7 +184,7 @@ class GranularHeapProbe(Probe):
             "displacement_max_from_start_over_dl": self.final_from_start[1] / self.dl,
             "slope_deg_initial": float(d["slope_deg"][0]),
             "slope_deg_final": float(d["slope_deg"][-1]),
-            "slope_minus_friction_deg": float(d["slope_deg"][-1] - self.phi),
+            **({SLOPE: float(d["slope_deg"][-1] - self.phi)} if self.applies(SLOPE) else {}),
             "max_speed_final_over_sqrt_gH": float(d["max_speed"][-1] / math.sqrt(g * self.height)),
         }
 

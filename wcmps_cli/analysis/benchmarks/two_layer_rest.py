@@ -2,7 +2,9 @@
 
 Reference: the continuous two-layer hydrostatic pressure (model section 6; docs/validation.md section 2
 applied layer by layer): p = rho_w g (H - y) above the bed top y_b and
-p = rho_w g (H - y_b) + rho_b g (y_b - y) below it.
+p = rho_w g (H - y_b) + rho_b g (y_b - y) below it, with the scene's own H and y_b.  It holds for a
+sediment layer under a water layer, each filling the tank's width, stacked from the floor; for another
+scene the pressure metrics are left out (``metrics_skipped``).
 
 Series (``two_layer_rest_series.csv``): t [s], pressure_l2_rel (all material particles),
 pressure_l2_rel_interface (particles within re of the interface), max_speed, max_speed_sediment
@@ -26,6 +28,7 @@ import numpy as np
 from ...config.analysis import TwoLayerRestAnalysis
 from ...config.models import Case
 from ...state import N_MATERIAL_KINDS, Kind, ParticleState
+from ..applicability import blocks_of, layers_problems
 from ..metrics import relative_l2, rest_metrics
 from ..probe import Probe, phase_density
 
@@ -42,6 +45,9 @@ def yielded_fraction(s: ParticleState, tau_y: np.ndarray) -> float:
     return float(np.mean(radius >= 0.999 * tau_y[:n][sed])) if sed.any() else float("nan")
 
 
+PRESSURE = "pressure_l2_rel*"  # the metrics against the two-layer hydrostatic profile
+
+
 class TwoLayerRestProbe(Probe):
     """Sediment under still water: pressure against the two-layer hydrostatic profile, spurious velocity."""
 
@@ -53,9 +59,20 @@ class TwoLayerRestProbe(Probe):
     def __init__(self, case: Case):
         super().__init__(case)
         self.surface = max(b.box[1][1] for b in case.geometry.blocks)
-        self.bed_top = max(b.box[1][1] for b in case.geometry.blocks if case.materials[b.material].kind == "sediment")
-        self.rho_w = phase_density(case, "fluid")
-        self.rho_b = phase_density(case, "sediment")
+        beds, waters = blocks_of(case, "sediment"), blocks_of(case, "fluid")
+        self.bed_top = max((b.box[1][1] for _, b in beds), default=self.y0)
+        self.rho_w = phase_density(case, "fluid", default=math.nan)
+        self.rho_b = phase_density(case, "sediment", default=math.nan)
+        problems = layers_problems(case)
+        used = {b.material for b in case.geometry.blocks} | {ps.material for ps in case.geometry.particles}
+        if not beds or not waters or len(used) != 2:
+            problems.insert(0, f"the scene's materials are not one sediment and one fluid ({', '.join(sorted(used))})")
+        elif max(b.box[1][1] for _, b in beds) > min(b.box[0][1] for _, b in waters) + 0.5 * self.dl:
+            problems.insert(0, "the sediment does not lie under the water")
+        if problems:
+            self.skip(
+                PRESSURE, "; ".join(problems) + " (the reference is a sediment layer at rest under a water layer)"
+            )
         self.elastic = any(getattr(m.rheology, "elasticity", None) is not None for m in case.materials.values())
         self.yielded = float("nan")  # bed_yielded_fraction at the last sample
         self.water_l2 = float("nan")  # pressure_l2_rel_water at the last sample
@@ -83,8 +100,8 @@ class TwoLayerRestProbe(Probe):
                 relative_l2(sigma_v[m], self.reference_pressure(s.x[m, 1])),
                 relative_l2(sigma_v[band], self.reference_pressure(s.x[band, 1])),
                 float(speed[m].max()),
-                float(speed[sed].max()),
-                float(s.x[sed, 1].mean()),
+                float(speed[sed].max()) if sed.any() else 0.0,
+                float(s.x[sed, 1].mean()) if sed.any() else math.nan,
             )
         )
 
@@ -98,14 +115,21 @@ class TwoLayerRestProbe(Probe):
 
     def metrics(self) -> dict[str, float]:
         d = self.series()
-        out = rest_metrics(d, self.cfg.settle_time, math.sqrt(self.g * self.surface))
+        pressure = self.applies(PRESSURE)
+        out = rest_metrics(d, self.cfg.settle_time, math.sqrt(self.g * self.surface), pressure=pressure)
         if not out:
             return out
         late = d["t"] >= self.cfg.settle_time
         return {
             **out,
-            "pressure_l2_rel_interface": float(d["pressure_l2_rel_interface"][late].mean()),
-            "pressure_l2_rel_water": self.water_l2,
+            **(
+                {
+                    "pressure_l2_rel_interface": float(d["pressure_l2_rel_interface"][late].mean()),
+                    "pressure_l2_rel_water": self.water_l2,
+                }
+                if pressure
+                else {}
+            ),
             **({"bed_yielded_fraction": self.yielded} if self.elastic else {}),
             "max_speed_sediment": float(d["max_speed_sediment"][late].max()),
             # settling of the bed: drop of the sediment centroid from t = 0, in particle spacings
