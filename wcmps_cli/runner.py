@@ -56,6 +56,8 @@ class Run:
         self.case = self.sim.case
         self.notes = model_notes(self.case, self.sim.prm)  # model choices worth a line in the log and summary
         self.probe: Probe | None = make_probe(self.case)
+        if self.probe is not None:  # an analysis section that contradicts the geometry: the scene's values are used
+            self.notes += type(self.probe).analysis_conflicts(self.case)
         self.health = HealthMonitor(self.sim)
         self.gauges = GaugeSet(self.case)
         stored = checkpoint.probe_state if checkpoint is not None else {}
@@ -85,6 +87,11 @@ class Run:
         """The benchmark's error figures against its reference, and the gauges' against theirs."""
         return {**(self.probe.metrics() if self.probe is not None else {}), **self.gauges.metrics()}
 
+    @property
+    def metrics_skipped(self) -> dict[str, str]:
+        """The benchmark's metrics left out because their reference does not apply to the scene: pattern -> why."""
+        return dict(self.probe.skipped) if self.probe is not None else {}
+
     def checkpoint(self) -> Checkpoint:
         """A checkpoint of the run now (a restart point of the simulation, with the probe's rows)."""
         arrays = {
@@ -100,6 +107,7 @@ class Run:
             **self.sim.summary(),
             "notes": self.notes,
             "metrics": self.metrics(),
+            "metrics_skipped": self.metrics_skipped,
             "health": self.health.metrics(),
         }
 
@@ -162,6 +170,8 @@ def execute(
         folder.log(f"  step: {term['term']:<18} {term['form']}")
     for note in run.notes:
         folder.log(f"note: {note}")
+    for pattern, why in run.metrics_skipped.items():
+        folder.log(f"metrics skipped: {pattern}: {why}")
     ckpt = attach_outputs(run, folder)
     status, code, diagnosis = "completed", EXIT_OK, None
     try:

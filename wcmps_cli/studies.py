@@ -174,6 +174,7 @@ def study_row(r: StudyRun, s: dict) -> dict:
         "viscous_integration": s.get("viscous_integration", ""),
         **({"mean_cg_iterations": s["implicit_solver"]["mean_cg_iterations"]} if "implicit_solver" in s else {}),
         **s.get("metrics", {}),
+        **st.skipped_column(s),
         **s.get("health", {}),
     }
 

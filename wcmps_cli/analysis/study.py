@@ -9,6 +9,7 @@ the finest run as self-convergence (normalised RMS difference).
 from __future__ import annotations
 
 import csv
+import fnmatch
 import json
 import math
 from pathlib import Path
@@ -45,9 +46,27 @@ def table_rows(summaries: list[dict], selfconv: list[dict]) -> list[dict]:
             "particle_steps_per_second": s["particle_steps_per_second"],
         }
         row.update(s["metrics"])
+        row.update(skipped_column(s))
         row.update(sc)
         rows.append(row)
     return rows
+
+
+SKIPPED = "metrics_skipped"  # the table column naming the metrics a run left out (their reference does not apply)
+
+
+def skipped_column(summary: dict) -> dict[str, str]:
+    """``{"metrics_skipped": "pattern; pattern"}`` of a run's summary (empty when it left nothing out)."""
+    skipped = summary.get(SKIPPED) or {}
+    return {SKIPPED: "; ".join(skipped)} if skipped else {}
+
+
+def cell(row: dict, column: str, fmt) -> str:
+    """A table cell: the value, "skipped" for a metric the run left out (no reference applies), else empty."""
+    if column in row:
+        return fmt(row[column])
+    patterns = [p for p in str(row.get(SKIPPED, "")).split("; ") if p]
+    return "skipped" if any(fnmatch.fnmatchcase(column, p) for p in patterns) else ""
 
 
 def write_outputs(rows: list[dict], out_dir: Path, title: str) -> list[Path]:
@@ -92,7 +111,7 @@ def format_table(rows: list[dict], columns: list[str]) -> str:
             return f"{v:.4g}"
         return str(v)
 
-    cells = [[fmt(r.get(c, "")) for c in columns] for r in rows]
+    cells = [[cell(r, c, fmt) for c in columns] for r in rows]
     widths = [max(len(c), *(len(row[k]) for row in cells)) for k, c in enumerate(columns)]
     line = "  ".join(c.rjust(w) for c, w in zip(columns, widths))
     body = ["  ".join(v.rjust(w) for v, w in zip(row, widths)) for row in cells]
@@ -126,7 +145,7 @@ def markdown_table(rows: list[dict], columns: list[str]) -> str:
         return f"{v:.4g}" if isinstance(v, float) else str(v)
 
     lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
-    lines += ["| " + " | ".join(fmt(r.get(c, "")) for c in columns) + " |" for r in rows]
+    lines += ["| " + " | ".join(cell(r, c, fmt) for c in columns) + " |" for r in rows]
     return "\n".join(lines)
 
 
