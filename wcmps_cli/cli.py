@@ -66,7 +66,12 @@ def cases() -> None:
 @click.argument("cases", nargs=-1, required=True, type=click.Path())
 @set_option
 def validate(cases: tuple[str, ...], overrides: tuple[str, ...]) -> None:
-    """Check case files; print one located message per problem."""
+    """Check case files; print one located message per problem.
+
+    A case whose analysis section contradicts its geometry (e.g. a study changed the column and not
+    analysis.column_height) is valid: it gets a warning, and its run uses the geometry's value.
+    """
+    from .analysis.registry import analysis_conflicts
     from .studies import is_study_file, load_study, study_runs
 
     bad = 0
@@ -76,9 +81,17 @@ def validate(cases: tuple[str, ...], overrides: tuple[str, ...]) -> None:
             if is_study_file(found):
                 runs = study_runs(load_study(found), found, overrides)
                 click.echo(f"{path}: ok (study, {len(runs)} runs)")
+                seen = set()
+                for r in runs:
+                    for msg in analysis_conflicts(r.case):
+                        if (r.variant, msg) not in seen:
+                            seen.add((r.variant, msg))
+                            click.echo(f"{path}: variant '{r.variant}': warning: {msg}", err=True)
                 continue
-            load_case(found, list(overrides))
+            case = load_case(found, list(overrides))
             click.echo(f"{path}: ok")
+            for msg in analysis_conflicts(case):
+                click.echo(f"{path}: warning: {msg}", err=True)
         except CaseError as exc:
             click.echo(str(exc), err=True)
             bad += 1
