@@ -80,14 +80,19 @@ def write_outputs(rows: list[dict], out_dir: Path, title: str) -> list[Path]:
         w.writerows(rows)
     (out_dir / "study.json").write_text(json.dumps(rows, indent=2) + "\n")
     paths = [csv_path, out_dir / "study.json"]
-    errors = [k for k in keys if _is_error_metric(k) and all(isinstance(r.get(k), float) for r in rows)]
+    # an error some runs left out (no reference applies to them) is drawn for the runs that have it
+    errors = [k for k in keys if _is_error_metric(k) and any(isinstance(r.get(k), float) for r in rows)]
     if errors:
         plt = pyplot()
 
         fig, ax = plt.subplots(figsize=(7, 5))
         wall = [r["wall_seconds"] for r in rows]
         for k in errors:  # self-convergence is 0 for the finest run: plot the positive points
-            pts = [(w, r[k]) for w, r in zip(wall, rows) if r[k] > 0 and math.isfinite(r[k])]
+            pts = [
+                (w, r[k])
+                for w, r in zip(wall, rows)
+                if isinstance(r.get(k), float) and r[k] > 0 and math.isfinite(r[k])
+            ]
             if pts:
                 ax.loglog(*zip(*pts), "o-", label=k)
         ax.set_xlabel("wall time [s]")
