@@ -34,8 +34,29 @@ def test_validate_every_shipped_file_and_by_name():
     r = invoke("validate", *files)
     assert r.exit_code == 0, r.output
     assert r.output.count(": ok") == len(files)
+    assert "warning" not in r.output  # every shipped analysis section agrees with its geometry
     r = invoke("validate", "dambreak_water", "stress_suite")  # shipped names resolve
     assert r.exit_code == 0 and "dambreak_water: ok" in r.output and "stress_suite: ok (study" in r.output
+
+
+def test_validate_warns_of_an_analysis_section_that_contradicts_the_geometry(tmp_path):
+    """A column changed with --set, or in a study's variants, and analysis.column_height left: a warning, exit 0."""
+    r = invoke("validate", "dambreak_water", "--set", "geometry.blocks.0.hi=[0.146, 0.1]")
+    assert r.exit_code == 0 and "dambreak_water: ok" in r.output
+    assert (
+        "dambreak_water: warning: analysis.column_height = 0.292 m contradicts the scene: the height of "
+        "geometry.blocks.0 ('column') is 0.1 m; the run uses the scene's value"
+    ) in r.output
+    study = tmp_path / "heights.yaml"
+    study.write_text(
+        f"study: heights\nbase: {ROOT / 'cases' / 'dambreak_water.yaml'}\nresolutions: [0.0146, 0.0073]\nvariants:\n"
+        "  - {name: high}\n  - {name: low, set: ['geometry.blocks.0.hi=[0.146, 0.1]']}\n"
+    )
+    r = invoke("validate", str(study))
+    assert r.exit_code == 0 and "ok (study, 4 runs)" in r.output
+    assert r.output.count("warning") == 1 and "variant 'low': warning: analysis.column_height" in r.output
+    r = invoke("validate", str(study), "--set", "analysis.column_height=null")  # left to the scene: no warning
+    assert r.exit_code == 0 and "warning" not in r.output
 
 
 def test_schema_check():

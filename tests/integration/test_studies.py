@@ -170,3 +170,35 @@ def test_a_study_on_a_local_dask_cluster_resumes_an_interrupted_run(tmp_path):
     assert any("2 runs on 2 Dask workers" in m for m in lines)
     assert "continuing from t = 0.01" in (tmp_path / "dask_out" / "b" / "log.txt").read_text()
     _same_rows(rows, direct)  # the resumed run ends where the uninterrupted one did
+
+
+def test_a_study_that_lowers_the_column_scores_it_against_ritter_and_says_why_not_martin_moyce(tmp_path):
+    """The issue's study, short: the base case's column (n^2 = 2) and a column 0.1 m high (n^2 = 0.68), the analysis
+    section left as the base case's.  The low column reports no Martin & Moyce or Koshizuka & Oka figure, says why
+    in summary.json and log.txt (one line each) and in the table, and is compared with Ritter's front of its own
+    depth; the high column keeps every reference."""
+    path = tmp_path / "heights.yaml"
+    path.write_text(
+        f"study: heights\nbase: {WATER}\nset: [numerics.dl=0.0073, numerics.end_time=0.05]\nvariants:\n"
+        "  - {name: high}\n  - {name: low, set: ['geometry.blocks.0.hi=[0.146, 0.1]']}\n"
+        "columns: [front_rms_martin_moyce, height_rms_martin_moyce, front_speed_over_ritter, metrics_skipped]\n"
+    )
+    rows, _, _ = _run(path, tmp_path / "out")
+    high, low = rows
+    assert "front_rms_martin_moyce" in high and "front_speed_over_ritter" in high and "metrics_skipped" not in high
+    assert not any("martin_moyce" in k or "koshizuka_oka" in k for k in low)
+    assert low["metrics_skipped"] == "front_*_martin_moyce; front_*_koshizuka_oka; height_*_martin_moyce"
+    assert 0.0 < low["front_speed_over_ritter"] < 1.0 and low["front_minus_ritter_max_over_H0"] < 0.01
+    summary = json.loads((tmp_path / "out" / "low" / "summary.json").read_text())
+    assert set(summary["metrics_skipped"]) == {"front_*_martin_moyce", "front_*_koshizuka_oka", "height_*_martin_moyce"}
+    assert "this column has n^2 = 0.685" in summary["metrics_skipped"]["front_*_martin_moyce"]
+    assert summary["notes"] == [
+        "analysis.column_height = 0.292 m contradicts the scene: the height of geometry.blocks.0 ('column') is 0.1 m; "
+        "the run uses the scene's value"
+    ]
+    assert json.loads((tmp_path / "out" / "high" / "summary.json").read_text())["metrics_skipped"] == {}
+    log = (tmp_path / "out" / "low" / "log.txt").read_text()
+    assert log.count("metrics skipped: front_*_martin_moyce: Martin & Moyce (1952) Table 2") == 1
+    md = (tmp_path / "out" / "study.md").read_text()
+    low_line = next(line for line in md.splitlines() if line.startswith("| low"))
+    assert low_line.split(" | ")[5:7] == ["skipped", "skipped"]  # the two Martin & Moyce columns

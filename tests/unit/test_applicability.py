@@ -1,0 +1,299 @@
+"""A benchmark scores a run only against a reference that applies to it (analysis/applicability.py).
+
+For each analysis kind: a scene changed the way a study or ``--set`` changes it is either rescaled (the
+dimensionless reference with the scene's own quantities) or its metrics are left out with the reason; the
+analysis section's stated values that contradict the geometry are reported and the geometry's are used.
+The probes are fed synthetic samples (no time stepping)."""
+
+from __future__ import annotations
+
+import fnmatch
+import math
+
+import numpy as np
+import pytest
+
+from wcmps_cli.analysis import references
+from wcmps_cli.analysis.applicability import SceneValue, find_column, layers_problems
+from wcmps_cli.analysis.registry import analysis_conflicts, make_probe
+from wcmps_cli.analysis.study import markdown_table, skipped_column
+from wcmps_cli.config import load_case
+
+from ..helpers import CASES, COLLAPSE, EROSIONAL, HYDROSTATIC, POISEUILLE, STUDIES, TWO_LAYER, WATER
+
+pytestmark = pytest.mark.unit
+
+G = 9.81
+HEAP = CASES / "granular_heap_at_rest.yaml"
+
+
+def reported_skipped(probe, metrics: dict) -> list[str]:
+    """Metrics reported although their pattern is skipped (must be none)."""
+    return [k for k in metrics if any(fnmatch.fnmatchcase(k, p) for p in probe.skipped)]
+
+
+# --------------------------------------------------------------------------- the helper
+def test_a_stated_value_is_used_where_the_scene_agrees_and_the_scenes_where_it_does_not():
+    agree = SceneValue("column_height", 0.29200000000000004, 0.292, 0.003)
+    assert agree.value == 0.292 and not agree.contradicts and agree.conflict() is None
+    differ = SceneValue("column_height", 0.1, 0.292, 0.003, "the height of geometry.blocks.0 ('column')")
+    assert differ.value == 0.1 and differ.contradicts
+    assert differ.conflict() == (
+        "analysis.column_height = 0.292 m contradicts the scene: the height of geometry.blocks.0 ('column') is "
+        "0.1 m; the run uses the scene's value"
+    )
+    assert SceneValue("x", None, 0.3, 0.01).value == 0.3  # the scene cannot say: the stated value
+    assert SceneValue("x", 0.2, None, 0.01).value == 0.2  # not stated: the scene's
+
+
+def test_the_shipped_cases_are_the_scenes_their_references_describe():
+    """Nothing skipped and no contradiction on any shipped case (their metrics are as before)."""
+    for path in sorted(CASES.glob("*.yaml")):
+        case = load_case(path)
+        probe = make_probe(case)
+        if probe is not None:
+            assert probe.skipped == {} and analysis_conflicts(case) == [], path.name
+
+
+def test_scene_forms():
+    col, problems = find_column(load_case(WATER))
+    assert col.width == 0.146 and col.height == 0.292 and problems == []
+    _, problems = find_column(
+        load_case(WATER, ["geometry.blocks.0.lo=[0.1, 0.0]", "geometry.blocks.0.hi=[0.246, 0.292]"])
+    )
+    assert problems and "does not stand on the floor against the back wall" in problems[0]
+    _, problems = find_column(load_case(WATER, ["gravity=[1.0, -9.81]"]))
+    assert problems == ["gravity is [1, -9.81] m/s^2, not vertical and downwards"]
+    assert layers_problems(load_case(HYDROSTATIC)) == []
+    narrow = layers_problems(load_case(HYDROSTATIC, ["geometry.blocks.0.hi=[0.05, 0.2]"]))
+    assert narrow and "does not fill the tank's width" in narrow[0]
+
+
+# --------------------------------------------------------------------------- dam_break
+def dam_break_rows(probe, front, height, t_end: float = 0.2, dt: float = 0.002):
+    t = np.arange(0.0, t_end + 0.5 * dt, dt)
+    probe.rows = [(ti, front(ti), height(ti)) for ti in t]
+    return probe.metrics()
+
+
+@pytest.mark.parametrize("height", [0.2, 0.1])
+def test_a_lower_water_column_is_scored_against_ritter_with_its_own_depth_not_martin_moyce(height):
+    """The issue's study: a lower column than n^2 = 2 has no Martin & Moyce or Koshizuka & Oka reference; its front
+    is compared with Ritter's a + 2 sqrt(g H0) t, H0 the scene's."""
+    case = load_case(WATER, ["numerics.dl=0.0073", f"geometry.blocks.0.hi=[0.146, {height}]"])
+    assert analysis_conflicts(case) == [
+        f"analysis.column_height = 0.292 m contradicts the scene: the height of geometry.blocks.0 ('column') is "
+        f"{height:g} m; the run uses the scene's value"
+    ]
+    probe = make_probe(case)
+    assert (probe.a, probe.h0) == (0.146, height)
+    assert set(probe.skipped) == {"front_*_martin_moyce", "front_*_koshizuka_oka", "height_*_martin_moyce"}
+    n2 = f"n^2 = {height / 0.146:.3g}"
+    assert all(n2 in why and "n^2 = H0/a = 2" in why for why in probe.skipped.values())
+    c = 2.0 * math.sqrt(G * height)
+    m = dam_break_rows(probe, lambda t: 0.146 + 0.6 * c * t, lambda t: height)  # a front at 0.6 of Ritter's speed
+    assert reported_skipped(probe, m) == [] and not any("martin_moyce" in k or "koshizuka" in k for k in m)
+    assert m["front_speed_over_ritter"] == pytest.approx(0.6, rel=1e-9)
+    assert m["front_over_ritter"] == pytest.approx(0.6, rel=1e-9)
+    assert m["front_minus_ritter_max_over_H0"] < 0.0
+
+
+def test_an_n2_column_of_another_size_is_compared_with_martin_moyce_in_its_own_units():
+    """Rescaled: a 0.1 m x 0.2 m column (n^2 = 2) that follows Martin & Moyce's Z(T) with a = 0.1 m has no error."""
+    case = load_case(WATER, ["numerics.dl=0.0073", "geometry.blocks.0.hi=[0.1, 0.2]"])
+    probe = make_probe(case)
+    assert probe.skipped == {} and (probe.a, probe.h0) == (0.1, 0.2)
+    a = 0.1
+    ref = references.load("martin_moyce_1952_surge_front_n2eq2_table2").columns
+    tt, zz = np.r_[0.0, ref["T"]] / math.sqrt(2 * G / a), np.r_[1.0, ref["Z"]]
+    m = dam_break_rows(probe, lambda t: a * np.interp(t, tt, zz), lambda t: 0.2, t_end=float(tt[-1]), dt=1e-4)
+    assert m["front_rms_martin_moyce"] < 1e-3 and m["front_points_martin_moyce"] >= 10
+    assert "front_rms_koshizuka_oka" in m and "height_rms_martin_moyce" in m and "front_speed_over_ritter" in m
+
+
+def test_a_dam_break_scene_that_is_no_column_collapse_has_no_reference():
+    case = load_case(
+        WATER, ["numerics.dl=0.0073", "geometry.obstacles=[{name: step, lo: [0.3, 0.0], hi: [0.4, 0.05]}]"]
+    )
+    probe = make_probe(case)
+    assert set(probe.skipped) == {
+        "front_*_martin_moyce",
+        "front_*_koshizuka_oka",
+        "height_*_martin_moyce",
+        "front_*ritter*",
+    }
+    assert all("an obstacle stands in the tank (step)" in why for why in probe.skipped.values())
+    m = dam_break_rows(probe, lambda t: 0.146 + t, lambda t: 0.292)
+    assert m == {}
+
+
+# --------------------------------------------------------------------------- granular_collapse
+def collapse_metrics(probe, li: float, hi: float, runout: float):
+    probe.rows = [(0.0, li, hi, 0.0), (0.5, li * (1 + runout), 0.9 * hi, 0.0), (1.0, li * (1 + runout), 0.9 * hi, 0.0)]
+    return probe.metrics()
+
+
+def test_a_taller_granular_column_is_scored_against_the_laws_at_its_own_aspect_ratio():
+    """geometry.blocks.0.hi changed, analysis not: a = 2 from the scene; Lajeunesse's R = 1.8 a at a = 2, Lube's
+    1.2 a (a < 1.8) and 1.9 a^(2/3) (a >= 2.8) have no row there: skipped."""
+    case = load_case(
+        COLLAPSE, ["geometry.blocks.0.hi=[0.1, 0.2]", "domain.hi=[0.6, 0.25]", "geometry.gate.height=0.22"]
+    )
+    assert [m.split(":")[0] for m in analysis_conflicts(case)] == [
+        "analysis.column_height = 0.06 m contradicts the scene"
+    ]
+    probe = make_probe(case)
+    assert (probe.li, probe.hi) == (0.1, 0.2) and probe.tc == pytest.approx(math.sqrt(0.2 / G))
+    assert list(probe.skipped) == ["runout_*lube*"]
+    assert "no Lube2005 law of R holds at a = H_i/L_i = 2" in probe.skipped["runout_*lube*"]
+    m = collapse_metrics(probe, 0.1, 0.2, runout=3.0)
+    assert reported_skipped(probe, m) == [] and "runout_error_lube" not in m
+    assert m["aspect_ratio"] == 2.0 and m["runout_R_lajeunesse_1.8a"] == pytest.approx(3.6)
+    assert m["runout_error_lajeunesse"] == pytest.approx(abs(3.0 - 3.6) / 3.6)
+    # H_f/L_i = a^0.3333 for a >= 0.7 (Lajeunesse, as tabulated): the deposit height against 2^0.3333 L_i
+    h_law = 2**0.3333 * 0.1
+    assert m["final_height_error_lajeunesse"] == pytest.approx(abs(0.18 - h_law) / h_law)
+
+
+def test_a_granular_column_whose_gate_is_not_at_its_face_has_no_law():
+    case = load_case(COLLAPSE, ["geometry.blocks.0.hi=[0.06, 0.06]"])  # the gate stays at x = 0.1
+    probe = make_probe(case)
+    assert set(probe.skipped) == {"runout_*lajeunesse*", "runout_*lube*", "final_height_error_lajeunesse"}
+    assert all("the gate (x = 0.1 m) is not at the column's face (x = 0.06 m)" in w for w in probe.skipped.values())
+    m = collapse_metrics(probe, 0.06, 0.06, runout=1.0)
+    assert reported_skipped(probe, m) == [] and m["runout_R"] == pytest.approx(1.0)
+
+
+# --------------------------------------------------------------------------- erosional_dam_break
+def erosional_metrics(probe, front_fraction: float, scour: float = 0.001):
+    t = np.linspace(0.0, 1.0, 201)
+    ritter = probe.ritter_speed * t
+    probe.rows = [(ti, front_fraction * r, r, scour, 100, 200, 0.0, 0.0, 0.0) for ti, r in zip(t, ritter)]
+    return probe.metrics()
+
+
+def test_a_deeper_reservoir_is_scored_against_ritter_with_its_own_depth():
+    case = load_case(EROSIONAL, ["geometry.blocks.1.hi=[1.0, 0.25]", "geometry.gate.height=0.25"])
+    assert [m.split(":")[0] for m in analysis_conflicts(case)] == ["analysis.water_depth = 0.1 m contradicts the scene"]
+    probe = make_probe(case)
+    assert probe.h0 == pytest.approx(0.2) and probe.ritter_speed == pytest.approx(2 * math.sqrt(G * 0.2))
+    assert probe.skipped == {} and probe.bed_thickness == 0.05 and probe.gate_x == 1.0
+    m = erosional_metrics(probe, 0.5)
+    assert m["front_over_ritter_t0.5"] == pytest.approx(0.5) and m["front_speed_over_ritter"] == pytest.approx(0.5)
+
+
+def test_a_wall_floor_has_no_scour_and_water_downstream_no_ritter_front():
+    from wcmps_cli.studies import load_study, study_runs
+
+    path = STUDIES / "erosion_terms.yaml"
+    (wall,) = [r.case for r in study_runs(load_study(path), path) if r.variant == "wall_floor"]
+    assert wall.analysis.bed_thickness is None and analysis_conflicts(wall) == []
+    probe = make_probe(wall)
+    assert probe.bed_thickness == 0.0 and probe.h0 == pytest.approx(0.1)
+    assert probe.skipped == {"scour_at_gate_*": "the scene has no sediment bed"}
+    m = erosional_metrics(probe, 0.6)
+    assert reported_skipped(probe, m) == [] and m["front_over_ritter_t1"] == pytest.approx(0.6)
+    assert "scour_at_gate" not in probe.convergence_series()
+    stated = load_case(EROSIONAL, wall_overrides())
+    assert analysis_conflicts(stated)[0].startswith("analysis.bed_thickness = 0.05 m contradicts the scene")
+    wet = load_case(
+        EROSIONAL,
+        [
+            "geometry.blocks=[{name: bed, material: pvc_bed, lo: [0.0, 0.0], hi: [2.5, 0.05]}, "
+            "{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}, "
+            "{name: tail, material: water, lo: [1.1, 0.05], hi: [2.5, 0.07]}]"
+        ],
+    )
+    probe = make_probe(wet)
+    assert (
+        list(probe.skipped) == ["front_*ritter*"]
+        and "water lies downstream of the dam" in probe.skipped["front_*ritter*"]
+    )
+    assert not any("ritter" in k for k in erosional_metrics(probe, 0.5))
+
+
+def wall_overrides() -> list[str]:
+    """The erosional case over a wall floor at the bed top, analysis section kept (bed_thickness 0.05 stated)."""
+    return [
+        "domain.lo=[0.0, 0.05]",
+        "materials={water: {density: 1000.0, rheology: {model: newtonian, viscosity: 1.0e-3}}}",
+        "geometry.blocks=[{name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]",
+    ]
+
+
+# --------------------------------------------------------------------------- hydrostatic, two_layer_rest
+def rest_rows(probe, n_cols: int):
+    probe.rows = [(t, 0.02, *([0.01] * (n_cols - 2))) for t in np.linspace(0.0, 1.0, 11)]
+    return probe.metrics()
+
+
+def test_hydrostatic_pressure_takes_the_scenes_depth_and_needs_water_filling_the_tank():
+    deeper = make_probe(load_case(HYDROSTATIC, ["geometry.blocks.0.hi=[0.1, 0.25]"]))
+    assert deeper.surface == 0.25 and deeper.skipped == {}
+    assert "pressure_l2_rel" in rest_rows(deeper, 3)
+    narrow = make_probe(load_case(HYDROSTATIC, ["geometry.blocks.0.hi=[0.05, 0.2]"]))
+    assert list(narrow.skipped) == ["pressure_l2_rel*"]
+    assert "does not fill the tank's width" in narrow.skipped["pressure_l2_rel*"]
+    m = rest_rows(narrow, 3)
+    assert reported_skipped(narrow, m) == [] and set(m) == {"max_speed", "max_speed_over_sqrt_gH"}
+
+
+def test_two_layer_pressure_takes_the_scenes_bed_top_and_needs_the_bed_under_the_water():
+    thick = make_probe(load_case(TWO_LAYER, ["geometry.blocks.0.hi=[0.1, 0.15]", "geometry.blocks.1.lo=[0.0, 0.15]"]))
+    assert thick.skipped == {} and thick.bed_top == 0.15
+    p0 = thick.reference_pressure(np.array([0.0]))[0]
+    assert p0 == pytest.approx(1000.0 * G * 0.05 + 1313.2 * G * 0.15)
+    upside_down = make_probe(
+        load_case(
+            TWO_LAYER,
+            [
+                "geometry.blocks=[{name: water, material: water, lo: [0.0, 0.0], hi: [0.1, 0.1]}, "
+                "{name: bed, material: pvc_bed, lo: [0.0, 0.1], hi: [0.1, 0.2]}]"
+            ],
+        )
+    )
+    assert upside_down.skipped == {
+        "pressure_l2_rel*": "the sediment does not lie under the water (the reference is a sediment layer at rest "
+        "under a water layer)"
+    }
+    m = rest_rows(upside_down, 6)
+    assert reported_skipped(upside_down, m) == [] and "max_speed_sediment" in m
+
+
+# --------------------------------------------------------------------------- granular_heap, bingham_poiseuille
+def test_a_heap_takes_its_materials_friction_angle_and_without_one_has_no_slope_reference():
+    changed = load_case(HEAP, ["analysis.friction_angle=20.9", "materials.beads.rheology.mu_s=0.5"])
+    assert analysis_conflicts(changed)[0].startswith("analysis.friction_angle = 20.9 deg contradicts the scene")
+    probe = make_probe(changed)
+    assert probe.phi == pytest.approx(math.degrees(math.atan(0.5))) and probe.skipped == {}
+    frictionless = load_case(
+        HEAP, ["materials.beads.rheology={model: herschel_bulkley, consistency: 1.5, yield_stress: {cohesion: 10.0}}"]
+    )
+    probe = make_probe(frictionless)
+    assert list(probe.skipped) == ["slope_minus_friction_deg"]
+    probe.rows = [(0.0, 0.0, 0.0, 0.0, 15.0), (1.0, 0.0, 0.0, 0.0, 15.0)]
+    m = probe.metrics()
+    assert reported_skipped(probe, m) == [] and m["slope_deg_final"] == 15.0
+
+
+def test_a_poiseuille_section_outside_the_slug_has_no_profile_reference():
+    case = load_case(POISEUILLE, ["analysis.x_hi=0.07"])
+    (msg,) = analysis_conflicts(case)
+    assert "is not inside the slug" in msg
+    probe = make_probe(case)
+    assert set(probe.skipped) == {"u_*", "plug_*"}
+    probe.rows = [(0.2, 0.0, 0.0, 0.0)]
+    probe.profile = (np.linspace(-0.009, 0.009, 10), np.full(10, 0.02))
+    assert probe.metrics() == {"particles_in_section": 10, "t_nu_over_h2": pytest.approx(2.0)}
+    assert make_probe(load_case(POISEUILLE)).skipped == {}
+
+
+# --------------------------------------------------------------------------- study tables
+def test_a_study_table_marks_the_metrics_a_run_left_out():
+    rows = [
+        {"run": "high", "front_rms_martin_moyce": 0.05},
+        {"run": "low", **skipped_column({"metrics_skipped": {"front_*_martin_moyce": "n^2 = 0.685"}})},
+    ]
+    assert rows[1]["metrics_skipped"] == "front_*_martin_moyce"
+    table = markdown_table(rows, ["run", "front_rms_martin_moyce", "other"])
+    assert table.splitlines()[2:] == ["| high | 0.05 |  |", "| low | skipped |  |"]
