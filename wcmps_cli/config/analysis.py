@@ -29,7 +29,8 @@ class HydrostaticAnalysis(Strict):
 
 
 class DamBreakAnalysis(Strict):
-    """Water column collapse: surge front and residual height against Martin & Moyce (1952)."""
+    """Water column collapse: surge front and residual height against Martin & Moyce (1952) and Koshizuka & Oka
+    (1996) for a column with n^2 = H0/a = 2, the front against Ritter's for any column."""
 
     kind: Literal["dam_break"] = "dam_break"
     column_width: float | None = Field(
