@@ -240,6 +240,19 @@ def artificial_viscosity_form(case: Case) -> str:
     return form
 
 
+# alpha of numerics.artificial_viscosity: auto, by form.  0.02: the paper's value, for water (dam break and tank:
+# docs/numerics.md).  0.05 for the corrected form, measured on three granular cases at two spacings (the heap at
+# rest, the steep heap, the collapse at dl = 5 / 2.5 / 1.25 mm): at 0.02 the coarse heaps fail the rest bounds
+# (max displacement 1.01 dl, slope 3.9 deg below the friction angle), at 0.05 none does.
+AUTO_ALPHA = {"laplacian": 0.02, "bulk": 0.02, "corrected": 0.05}
+
+
+def artificial_viscosity_alpha(case: Case) -> float:
+    """alpha of the artificial viscosity alpha c0 dl: ``numerics.artificial_viscosity`` with auto resolved [-]."""
+    alpha = case.numerics.artificial_viscosity
+    return AUTO_ALPHA[artificial_viscosity_form(case)] if alpha == "auto" else float(alpha)
+
+
 def from_case(case: Case) -> Params:
     """Derive every run constant from the case."""
     num = case.numerics
@@ -261,10 +274,11 @@ def from_case(case: Case) -> Params:
     rho0 = np.array([m.density for m in mats])
     rh = _rheology_tables(mats, c0)
     shear_waves = np.sqrt(rh["shear_modulus"] / rho0)
-    alpha_c0_dl = num.artificial_viscosity * c0 * dl
+    alpha_c0_dl = artificial_viscosity_alpha(case) * c0 * dl
     form = artificial_viscosity_form(case)
     nu_art = alpha_c0_dl if form == "laplacian" else 0.0  # the corrected form's is in nu_corrected
-    nu_max = rest_viscosity_bound(rh, rho0, case.g_abs * (case.domain.hi[1] - case.domain.lo[1])) + nu_art
+    nu_explicit_art = alpha_c0_dl if form in ("laplacian", "corrected") else 0.0  # an explicit viscous term's limit
+    nu_max = rest_viscosity_bound(rh, rho0, case.g_abs * (case.domain.hi[1] - case.domain.lo[1])) + nu_explicit_art
     g = case.geometry.gate
     margin = layers * dl
     return Params(

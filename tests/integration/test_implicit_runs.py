@@ -168,6 +168,9 @@ def test_the_warm_start_saves_cg_iterations_and_keeps_a_restart_exact():
             [
                 "numerics.dl=0.005",
                 "numerics.viscous_integration=implicit",
+                # the Laplacian artificial viscosity is inside the implicit system; the corrected form, applied
+                # explicitly after the solve, leaves a system the cold start solves about as fast (0.99 of it)
+                "numerics.artificial_viscosity_form=laplacian",
                 f"numerics.implicit_solver.warm_start={warm}",
                 f"numerics.end_time={t_end}",
                 "output.frame_interval=null",

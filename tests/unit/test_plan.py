@@ -279,7 +279,9 @@ def test_rest_viscosity_bound_is_each_law_at_rest():
     p_eff = m.density * case.g_abs * (case.domain.hi[1] - case.domain.lo[1])
     mu = (r.mu_2 - r.mu_s) * r.grain_diameter * np.sqrt(r.grain_density * p_eff) / r.i0
     assert r.elasticity is not None and mu < 0.1 * r.mu_max
-    assert prm.viscosity.nu_max == pytest.approx(mu / m.density + prm.viscosity.nu_art, rel=1e-12)
+    assert prm.viscosity.nu_max == pytest.approx(
+        mu / m.density + prm.viscosity.nu_art + prm.viscosity.nu_corrected, rel=1e-12
+    )
 
 
 @pytest.mark.parametrize(

@@ -455,11 +455,10 @@ class Numerics(Strict):
     clip_negative_pressure: bool = Field(
         True, description="set negative EOS pressures to zero (tensile-instability guard)"
     )
-    artificial_viscosity: float = Field(
-        0.02,
-        ge=0.0,
-        le=1.0,
-        description="alpha in the artificial kinematic viscosity alpha c0 dl between material particles [-]",
+    artificial_viscosity: Annotated[float, Field(ge=0.0, le=1.0)] | Literal["auto"] = Field(
+        "auto",
+        description="alpha in the artificial kinematic viscosity alpha c0 dl between material particles [-]; auto = "
+        "0.02 for the laplacian and bulk forms, 0.05 for the corrected form (docs/numerics.md)",
     )
     artificial_viscosity_form: Literal["auto", "laplacian", "corrected", "bulk"] = Field(
         "auto",

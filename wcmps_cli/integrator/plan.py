@@ -25,7 +25,14 @@ from ..codes import (
     from_name,
 )
 from ..config.models import Case, HerschelBulkley, MuI
-from ..params import Params, artificial_viscosity_form, asks_grain_share, from_case, is_viscoplastic
+from ..params import (
+    Params,
+    artificial_viscosity_alpha,
+    artificial_viscosity_form,
+    asks_grain_share,
+    from_case,
+    is_viscoplastic,
+)
 from ..state import ParticleState
 
 # viscous_integration: auto picks the implicit step when the explicit viscous limit would be this many
@@ -61,7 +68,8 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
     """
     num = case.numerics
     mats = list(case.materials.values())
-    art = from_name(ArtificialViscosity, artificial_viscosity_form(case)) if num.artificial_viscosity > 0 else 0
+    alpha = artificial_viscosity_alpha(case)
+    art = from_name(ArtificialViscosity, artificial_viscosity_form(case)) if alpha > 0 else 0
     if viscous_integration(case, prm)[0] == "implicit":
         viscous = ViscousTerm.IMPLICIT
     elif is_viscoplastic(case):
