@@ -106,6 +106,21 @@ def water_run_args(out, *overrides: str) -> list[str]:
 
 
 # --------------------------------------------------------------------------- neighbour rows
+def square_lattice(re_over_dl: float, kernel: int, dl: float = 0.01, side: float = 0.3):
+    """A square lattice of spacing ``dl`` [m] filling a ``side`` x ``side`` box, with its neighbour rows within
+    re = re_over_dl dl: (x, interior, nbr, cnt, re, kernel, n0, lam), ``interior`` marking the particles whose
+    kernel (and one spacing more) lies inside the box."""
+    from wcmps_cli.geometry.primitives import lattice_block
+    from wcmps_cli.operators.weights import lattice_constants
+
+    re = re_over_dl * dl
+    x = lattice_block((0.0, 0.0), (0.0, 0.0), (side, side), dl)
+    interior = np.all(np.abs(x - side / 2) < side / 2 - re - dl, axis=1)
+    nbr, cnt = neighbour_rows(x, len(x), re)
+    n0, lam = lattice_constants(dl, re, kernel)
+    return x, interior, nbr, cnt, re, kernel, n0, lam
+
+
 def neighbour_rows(x: np.ndarray, n_dest: int, r: float, cap: int = 64) -> tuple[np.ndarray, np.ndarray]:
     """Cell-list neighbour rows (the solver's builder) of the first ``n_dest`` particles within ``r``."""
     lo = x.min(axis=0) - r

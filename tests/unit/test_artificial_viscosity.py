@@ -8,9 +8,8 @@ import numpy as np
 import pytest
 
 from wcmps_cli.codes import Kernel
-from wcmps_cli.geometry.primitives import lattice_block
 from wcmps_cli.integrator.energy import increment_work, kinetic_energy, prediction_work
-from wcmps_cli.operators.weights import divergence_constant, lattice_constants, weight_of_distances
+from wcmps_cli.operators.weights import divergence_constant, weight_of_distances
 from wcmps_cli.physics.acoustic import (
     add_bulk_viscous_acceleration,
     bulk_viscous_dissipation,
@@ -19,7 +18,7 @@ from wcmps_cli.physics.acoustic import (
     velocity_divergence,
 )
 
-from ..helpers import neighbour_rows
+from ..helpers import square_lattice
 
 pytestmark = pytest.mark.unit
 
@@ -30,14 +29,8 @@ NO_HELD = np.zeros(0, np.int8)
 
 @pytest.fixture(params=[(3.1, CUBIC), (2.1, KOSHIZUKA)], ids=["cubic-3.1", "koshizuka-2.1"])
 def lattice(request):
-    ratio, kernel = request.param
-    re = ratio * DL
-    x = lattice_block((0.0, 0.0), (0.0, 0.0), (0.3, 0.3), DL)
-    interior = np.all(np.abs(x - 0.15) < 0.15 - re - DL, axis=1)
-    nbr, cnt = neighbour_rows(x, len(x), re)
-    n0, lam = lattice_constants(DL, re, kernel)
-    n1 = divergence_constant(DL, re, kernel)
-    return x, interior, nbr, cnt, re, kernel, n0, n1, lam
+    x, interior, nbr, cnt, re, kernel, n0, lam = square_lattice(*request.param, dl=DL)
+    return x, interior, nbr, cnt, re, kernel, n0, divergence_constant(DL, re, kernel), lam
 
 
 def test_weight_slope_is_the_derivative_of_the_weight():

@@ -13,7 +13,6 @@ import pytest
 
 from wcmps_cli import params, workspace
 from wcmps_cli.codes import Kernel, Kind, PressureGradient
-from wcmps_cli.geometry.primitives import lattice_block
 from wcmps_cli.geometry.scene import build_scene
 from wcmps_cli.integrator import stepper
 from wcmps_cli.integrator.plan import build_plan
@@ -23,7 +22,7 @@ from wcmps_cli.physics.eos import density_and_pressure
 from wcmps_cli.physics.pressure import pressure_acceleration
 from wcmps_cli.physics.viscosity import viscous_acceleration_uniform
 
-from ..helpers import coarse_case, neighbour_rows
+from ..helpers import coarse_case, neighbour_rows, square_lattice
 
 pytestmark = pytest.mark.unit
 
@@ -33,13 +32,7 @@ CUBIC, KOSHIZUKA = int(Kernel.CUBIC), int(Kernel.KOSHIZUKA)  # the kernels take 
 
 @pytest.fixture(params=[(3.1, CUBIC), (2.1, KOSHIZUKA), (4.0, CUBIC)], ids=["cubic-3.1", "koshizuka-2.1", "cubic-4.0"])
 def lattice(request):
-    ratio, kernel = request.param
-    re = ratio * DL
-    x = lattice_block((0.0, 0.0), (0.0, 0.0), (0.3, 0.3), DL)
-    interior = np.all(np.abs(x - 0.15) < 0.15 - re - DL, axis=1)
-    nbr, cnt = neighbour_rows(x, len(x), re)
-    n0, lam = lattice_constants(DL, re, kernel)
-    return x, interior, nbr, cnt, re, kernel, n0, lam
+    return square_lattice(*request.param, dl=DL)
 
 
 def test_cell_list_matches_brute_force():
