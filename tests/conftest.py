@@ -2,11 +2,18 @@
 
 from __future__ import annotations
 
+import os
+
 import numba
 import pytest
 
 from .helpers import coarse_case, compile_threads
 from .helpers import water_run_args as _water_run_args
+
+# The tests run the step of some thirty plans: the generic step (one compile for all of them) is cheaper than thirty
+# specialised ones (wcmps_cli.integrator.specialise).  CLI subprocesses inherit it; tests of the specialised step set
+# WCMPS_STEP themselves, and tests/validation/test_specialised_step.py holds the two to the same bits.
+os.environ.setdefault("WCMPS_STEP", "generic")
 
 
 @pytest.fixture(autouse=True, scope="session")

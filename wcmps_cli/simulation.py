@@ -26,8 +26,8 @@ from . import workspace
 from .codes import CgStat, DtStat, Info, Kind, Status, ViscousTerm
 from .config.models import Case
 from .geometry.scene import build_scene, estimate_counts
-from .integrator import stepper
 from .integrator.plan import StepPlan, as_codes, build_plan, describe
+from .integrator.specialise import compile_counts, step_function
 from .neighbours.cell_list import material_cell_order
 from .state import ParticleState
 
@@ -230,14 +230,25 @@ class Simulation:
         )
 
     def _compile(self) -> float:
-        """Compile (or load from cache) the step loop with a zero-step call; returns its seconds."""
+        """Compile (or load from cache) the step loop with a zero-step call; returns its seconds.
+
+        Sets ``compiled_from``: "compiled", "cache" (numba's on-disk cache), "memory" (this process had it) or
+        "python" (NUMBA_DISABLE_JIT).
+        """
+        before = compile_counts(self.plan)
         w0 = time.perf_counter()
         self._advance(self.clock.as_array(), self.clock.t, 0)
-        return time.perf_counter() - w0
+        seconds = time.perf_counter() - w0
+        after = compile_counts(self.plan)
+        if before is None:
+            self.compiled_from = "python"
+        else:
+            self.compiled_from = "compiled" if after[0] > before[0] else "cache" if after[1] > before[1] else "memory"
+        return seconds
 
     def _advance(self, clock: np.ndarray, t_stop: float, n_steps: int) -> int:
         s = self.state
-        return stepper.advance(
+        return step_function(self.plan)(
             s.x, s.v, s.p, s.stress, s.kind, s.phase, self.wk, self.prm, self.plan, clock, t_stop, n_steps
         )
 

@@ -86,7 +86,7 @@ def test_restart_of_an_eroding_run_is_bit_identical(tmp_path):
 def test_the_still_rows_reuse_their_sums_without_changing_the_run():
     """An eroding run is bit-identical to one taken a step per call, where no row sum is ever reused (still_rows)."""
     from wcmps_cli.codes import Status
-    from wcmps_cli.integrator import stepper
+    from wcmps_cli.integrator.specialise import step_function
 
     case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.15", "output.frame_interval=null"])
     reused, plain = Run(case).sim, Run(case).sim
@@ -94,7 +94,7 @@ def test_the_still_rows_reuse_their_sums_without_changing_the_run():
     def one_step_per_call(clock, t_stop, n_steps):
         s = plain.state
         for _ in range(n_steps):
-            status = stepper.advance(
+            status = step_function(plain.plan)(
                 s.x, s.v, s.p, s.stress, s.kind, s.phase, plain.wk, plain.prm, plain.plan, clock, t_stop, 1
             )
             if status != Status.STEP_BUDGET:
