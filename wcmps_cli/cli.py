@@ -106,6 +106,7 @@ def info(case: str, overrides: tuple[str, ...]) -> None:
     """Particle counts, lattice constants, sound speed, dt and a run-time estimate."""
     from .geometry.scene import build_scene
     from .integrator.plan import build_plan
+    from .integrator.specialise import compile_estimate, is_cached
     from .integrator.stepper import stable_dt
     from .params import from_case
     from .simulation import THROUGHPUT_ESTIMATE, check_resources
@@ -139,6 +140,53 @@ def info(case: str, overrides: tuple[str, ...]) -> None:
     click.echo(
         f"memory      ~{est['bytes'] / 2**20:,.0f} MiB ({est['bytes_per_particle']:.0f} bytes per particle + output)"
     )
+    cached = is_cached(plan)
+    if cached:
+        click.echo("compiled    yes: the step kernels of this plan are cached")
+    else:
+        unknown = "unknown (numba's cache index could not be read)" if cached is None else "no"
+        click.echo(
+            f"compiled    {unknown}: the first run compiles the step kernels, about {compile_estimate(plan):.0f} s"
+        )
+
+
+@main.command(name="compile")
+@click.argument("cases", nargs=-1, type=click.Path())
+@set_option
+def compile_cases(cases: tuple[str, ...], overrides: tuple[str, ...]) -> None:
+    """Compile step kernels into the cache, so that later runs start at once.
+
+    Without CASES: the generic step, which serves every case and option (about a minute on 2 cores).  With
+    CASES: the step specialised to each case's plan (a fraction of that; cases with the same plan share one).
+    The cache is keyed on the kernel sources, numba and the CPU: run this after an install or an update.
+    """
+    import os
+
+    from .integrator.plan import build_plan
+    from .integrator.specialise import plan_key
+    from .simulation import Simulation
+
+    generic = not cases
+    if generic:
+        os.environ["WCMPS_STEP"] = "generic"  # this process compiles the generic step (integrator/specialise.py)
+        cases = ("dambreak_water",)  # any case: the generic step has one signature for all
+    done: dict[tuple, str] = {}
+    for path in cases:
+        c = _load(path, overrides)
+        try:
+            key = plan_key(build_plan(c))
+        except (ValueError, NotImplementedError) as exc:
+            _fail(f"{path}: {exc}")
+        if key in done:
+            click.echo(f"{c.name}: the same step as {done[key]}", err=True)
+            continue
+        done[key] = c.name
+        _announce(c, "the generic step (every case)" if generic else c.name)
+        try:
+            sim = Simulation(c)
+        except (ValueError, NotImplementedError) as exc:
+            _fail(f"{path}: {exc}")
+        click.echo(f"{c.name}: {_compiled_words(sim) or 'step kernels ready'}", err=True)
 
 
 @main.command()
@@ -178,24 +226,70 @@ def preview(case: str, out: Path | None, overrides: tuple[str, ...]) -> None:
     click.echo(f"wrote {vtu}, {png}")
 
 
+def _cache_words(cached: bool | None, estimate: float) -> str:
+    """The state of the compiled step in words (the first line of a run, ``info``, ``compile``)."""
+    if cached:
+        return "compiled kernels cached"
+    about = f"about {estimate:.0f} s on 2 cores"
+    if cached is None:
+        return f"compiling the step kernels unless they are cached ({about})"
+    return f"compiling the step kernels (first run on this machine or after an update; {about})"
+
+
+def _announce(case, what: str) -> list[tuple[float, str]]:
+    """Say at once (before anything is compiled) what is run and whether its step is compiled already.
+
+    Returns the lines said, with their times, for the run's log.
+    """
+    from .integrator.specialise import case_cache_state
+
+    try:
+        words = _cache_words(*case_cache_state(case))
+    except (ValueError, NotImplementedError):  # the set-up reports it, with its message
+        return []
+    line = f"wcmps {__version__}: {what}: {words}"
+    now = time.time()
+    click.echo(f"[{time.strftime('%H:%M:%S', time.localtime(now))}] {line}", err=True)
+    return [(now, line)]
+
+
+def _compiled_words(sim) -> str | None:
+    """How the run got its compiled step, after the set-up."""
+    secs = sim.compile_seconds
+    if sim.compiled_from == "compiled":
+        return f"step kernels compiled in {secs:.1f} s (cached for the next run)"
+    if sim.compiled_from == "cache":
+        return f"step kernels loaded from the cache in {secs:.2f} s"
+    return None
+
+
 class Progress:
-    """A live bar on a terminal; a log line every ``interval`` wall seconds otherwise."""
+    """A live bar on a terminal; a log line every ``interval`` wall seconds otherwise.
+
+    Rate and ETA are measured from the first call, once the first steps have run: the compile and the first
+    outputs before them say nothing about the pace of the run.
+    """
 
     def __init__(self, t_end: float, interval: float, log, live: bool):
         self.t_end, self.interval, self.log, self.live = t_end, interval, log, live
-        self.w0 = time.perf_counter()
+        self.start: tuple[float, float] | None = None  # (wall, simulated time) of the first call
         self.last = -math.inf
         self.last_steps = 0
-        self.last_wall = self.w0
+        self.last_wall = 0.0
 
     def __call__(self, sim) -> None:
         now = time.perf_counter()
+        if self.start is None:
+            self.start = (now, sim.clock.t)
+            self.last, self.last_steps, self.last_wall = now, sim.clock.step, now
+            return
         if not self.live and now - self.last < self.interval and sim.clock.t < self.t_end:
             return
         frac = min(sim.clock.t / self.t_end, 1.0)
-        elapsed = now - self.w0
+        w0, t0 = self.start
         rate = (sim.clock.step - self.last_steps) / max(now - self.last_wall, 1e-9)
-        eta = elapsed * (1 - frac) / frac if frac > 0 else float("nan")
+        done = sim.clock.t - t0
+        eta = (now - w0) * max(self.t_end - sim.clock.t, 0.0) / done if done > 0 else float("nan")
         line = (
             f"t = {sim.clock.t:.4f}/{self.t_end:g} s  step {sim.clock.step:,d}  dt = {sim.clock.dt:.3e} s  "
             f"{rate:,.0f} steps/s  ETA {eta:,.0f} s"
@@ -245,20 +339,25 @@ def run(case: str, out: Path | None, overrides: tuple[str, ...]) -> None:
     Exit code 0: completed; 3: stopped by a guard (diagnosis in log.txt); 130/143: stopped by
     SIGINT/SIGTERM after writing a checkpoint (continue with 'wcmps restart').
     """
+    c = _load(case, overrides)
+    said = _announce(c, f"{c.name} ({case})")
     from .runner import Run
 
-    c = _load(case, overrides)
     try:
         run = Run(c)
     except (ValueError, NotImplementedError) as exc:
         _fail(f"{case}: {exc}")
     folder = _run_folder(Path(out or c.output.folder))
     folder.write_case(c)
+    for when, line in said:
+        folder.log(line, when=when, echo=False)
     run.sim.on_event = folder.log
     folder.log(
         f"wcmps {__version__}: {c.name}, {run.sim.state.n:,d} particles {run.sim.state.counts()}, "
         f"dl = {c.numerics.dl:g} m, c0 = {run.sim.prm.eos.c0:.4g} m/s -> {folder.root}"
     )
+    if words := _compiled_words(run.sim):
+        folder.log(words)
     _execute(run, folder)
 
 
@@ -283,17 +382,22 @@ def restart(checkpoint: Path, until: float | None, out: Path | None) -> None:
     case = ck.case
     if until is not None and until > case.numerics.end_time:
         case = case.model_validate({**case.model_dump(), "numerics": {**case.numerics.model_dump(), "end_time": until}})
+    said = _announce(case, f"restart of {case.name} ({ck.path})")
     try:
         run = Run(case, checkpoint=ck)
     except (ValueError, NotImplementedError) as exc:
         _fail(f"{ck.path}: {exc}")
     folder = _run_folder(out, append_log=True) if out else RunFolder.containing(ck.path)
     folder.write_case(case)
+    for when, line in said:
+        folder.log(line, when=when, echo=False)
     run.sim.on_event = folder.log
     folder.log(
         f"wcmps {__version__}: restart of {case.name} from {ck.path} (written by wcmps {ck.wcmps_version}): "
         f"t = {ck.t:.6g} s, step {ck.step:,d}, dt = {ck.dt:.4g} s, {ck.state.n:,d} particles -> {folder.root}"
     )
+    if words := _compiled_words(run.sim):
+        folder.log(words)
     _execute(run, folder, until)
 
 

@@ -52,10 +52,13 @@ class RunFolder:
         """``case.yaml``: the validated case, fully resolved."""
         return write_text(self.root / "case.yaml", case_to_yaml(case), durable=True)
 
-    def log(self, msg: str) -> None:
-        """One time-stamped line to ``log.txt`` (flushed) and the echo stream."""
-        line = f"[{time.strftime('%H:%M:%S')}] {msg}"
-        if self.echo is not None:
+    def log(self, msg: str, when: float | None = None, echo: bool = True) -> None:
+        """One time-stamped line to ``log.txt`` (flushed) and, if ``echo``, the echo stream.
+
+        ``when``: the time of the line (``time.time()``), if not now (a line said before the folder existed).
+        """
+        line = f"[{time.strftime('%H:%M:%S', time.localtime(when))}] {msg}"
+        if echo and self.echo is not None:
             print(line, file=self.echo, flush=True)
         self._log.write(line + "\n")
         self._log.flush()

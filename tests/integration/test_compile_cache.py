@@ -1,0 +1,126 @@
+"""The compiled step and the user: a run says at once whether it compiles, ``wcmps info`` says whether the
+step of a case is cached, ``wcmps compile`` fills the cache, and progress lines time the steps, not the
+compile."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import time
+
+import pytest
+
+from wcmps_cli import cli
+
+from ..helpers import COARSE, WATER, cli_args, cli_env, set_args
+
+pytestmark = pytest.mark.integration
+
+
+def _timed_lines(args: list[str], env: dict[str, str], timeout: float = 300) -> tuple[list[tuple[float, str]], int]:
+    """(seconds since the start, line) of everything the command writes on stderr, and its exit code."""
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(args, env=env, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+    lines = [(time.perf_counter() - t0, line.rstrip("\n")) for line in proc.stderr]
+    code = proc.wait(timeout=timeout)
+    lines.append((time.perf_counter() - t0, "<exit>"))
+    return lines, code
+
+
+@pytest.mark.slow
+def test_compile_then_info_and_run_see_the_cache(tmp_path):
+    """In an empty cache: info says not cached; compile says so on its first line, before compiling, then
+    compiles; info then says cached, and a run says so on its first line and loads the step instead of
+    compiling it."""
+    env = dict(cli_env(), NUMBA_CACHE_DIR=str(tmp_path / "numba"), WCMPS_STEP="auto")  # as a user runs it
+    coarse = set_args()
+    info = subprocess.run(cli_args("info", str(WATER), *coarse), env=env, capture_output=True, text=True)
+    assert info.returncode == 0, info.stderr
+    assert "compiled    no: the first run compiles the step kernels" in info.stdout
+
+    lines, code = _timed_lines(cli_args("compile", str(WATER), *coarse), env)
+    assert code == 0, lines
+    (t_first, first), (t_end, _) = lines[0], lines[-1]
+    assert "compiling the step kernels (first run on this machine" in first, lines
+    assert "step kernels compiled in" in lines[-2][1], lines
+    assert t_first < 0.5 * t_end, lines  # said before the compile, not after it
+
+    info = subprocess.run(cli_args("info", str(WATER), *coarse), env=env, capture_output=True, text=True)
+    assert "compiled    yes: the step kernels of this plan are cached" in info.stdout, info.stdout
+
+    out = tmp_path / "run"
+    args = cli_args("run", str(WATER), "--out", str(out), *set_args("numerics.end_time=0.004"))
+    lines, code = _timed_lines(args, env)
+    assert code == 0, lines
+    assert lines[0][1].endswith("compiled kernels cached"), lines
+    assert any("step kernels loaded from the cache" in line for _, line in lines), lines
+    log = (out / "log.txt").read_text().splitlines()
+    assert log[0].endswith("compiled kernels cached") and "loaded from the cache" in log[2], log[:3]
+
+
+def test_the_first_line_says_compiling_before_anything_is_compiled(monkeypatch, tmp_path):
+    """The first line of a run comes before the set-up (which compiles): it names the state of the cache."""
+    events: list[str] = []
+    monkeypatch.setattr("wcmps_cli.integrator.specialise.case_cache_state", lambda case: (False, 21.0))
+
+    class Refused(Exception):
+        pass
+
+    def refuse(case):
+        events.append("set-up")
+        raise Refused
+
+    monkeypatch.setattr("wcmps_cli.runner.Run", refuse)
+    monkeypatch.setattr(cli.click, "echo", lambda msg="", **kw: events.append(str(msg)))
+    with pytest.raises(Refused):
+        cli.run.callback(str(WATER), tmp_path / "out", tuple(COARSE))
+    assert len(events) == 2 and events[1] == "set-up", events
+    assert "compiling the step kernels (first run on this machine or after an update; about 21 s" in events[0]
+
+
+class _Clock:
+    def __init__(self, t, step, dt=1e-5):
+        self.t, self.step, self.dt = t, step, dt
+
+
+class _Sim:
+    def __init__(self):
+        self.clock = _Clock(0.0, 0)
+
+
+def test_progress_times_the_steps_not_the_compile(monkeypatch):
+    """The rate and the ETA start at the first progress call (after the first steps), so a compile before it
+    does not enter them: 0.01 s simulated per wall second after a 60 s compile gives an ETA of 9 s, not 540."""
+    wall = [0.0]
+    monkeypatch.setattr(cli.time, "perf_counter", lambda: wall[0])
+    lines: list[str] = []
+    progress = cli.Progress(0.11, 0.0, lines.append, live=False)
+    sim = _Sim()
+    wall[0] = 60.0  # the compile and the first chunk of steps
+    sim.clock = _Clock(0.01, 20)
+    progress(sim)
+    assert lines == []  # nothing to time yet
+    wall[0] = 61.0
+    sim.clock = _Clock(0.02, 1020)
+    progress(sim)
+    assert len(lines) == 1 and "ETA 9 s" in lines[0] and "1,000 steps/s" in lines[0], lines
+
+
+def test_compile_without_a_case_compiles_the_generic_step(monkeypatch):
+    """``wcmps compile`` alone compiles the generic step (one compile serves every plan)."""
+    from click.testing import CliRunner
+
+    seen: list[str] = []
+
+    class FakeSimulation:
+        compile_seconds, compiled_from = 1.0, "compiled"
+
+        def __init__(self, case):
+            seen.append(os.environ.get("WCMPS_STEP", ""))
+
+    monkeypatch.setattr("wcmps_cli.simulation.Simulation", FakeSimulation)
+    monkeypatch.setenv("WCMPS_STEP", "auto")
+    result = CliRunner().invoke(cli.main, ["compile"])
+    assert result.exit_code == 0, result.output
+    assert seen == ["generic"], seen
+    assert "the generic step (every case)" in result.output and "compiled in 1.0 s" in result.output
