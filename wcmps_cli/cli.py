@@ -292,9 +292,15 @@ class Progress:
 
     def __call__(self, sim) -> None:
         now = time.perf_counter()
-        if self.start is None:
+        if self.start is None:  # the first steps have run: say so, and time the rate and ETA from here
             self.start = (now, sim.clock.t)
             self.last, self.last_steps, self.last_wall = now, sim.clock.step, now
+            line = (
+                f"t = {sim.clock.t:.4f}/{self.t_end:g} s  step {sim.clock.step:,d}  dt = {sim.clock.dt:.3e} s  "
+                "(stepping; rate and ETA from the next line)"
+            )
+            if not self.live:
+                self.log(line)
             return
         if not self.live and now - self.last < self.interval and sim.clock.t < self.t_end:
             return

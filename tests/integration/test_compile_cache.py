@@ -99,11 +99,11 @@ def test_progress_times_the_steps_not_the_compile(monkeypatch):
     wall[0] = 60.0  # the compile and the first chunk of steps
     sim.clock = _Clock(0.01, 20)
     progress(sim)
-    assert lines == []  # nothing to time yet
+    assert len(lines) == 1 and "steps/s" not in lines[0] and "step 20" in lines[0]  # stepping, nothing to time yet
     wall[0] = 61.0
     sim.clock = _Clock(0.02, 1020)
     progress(sim)
-    assert len(lines) == 1 and "ETA 9 s" in lines[0] and "1,000 steps/s" in lines[0], lines
+    assert len(lines) == 2 and "ETA 9 s" in lines[1] and "1,000 steps/s" in lines[1], lines
 
 
 def test_compile_without_a_case_compiles_the_generic_step(monkeypatch):
