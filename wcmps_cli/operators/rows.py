@@ -36,7 +36,7 @@ def add_points(src, dst, n):
         dst[i, 1] += src[i, 1]
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, inline="always")
 def copy_points(src, dst, n):
     """dst[i, 0:2] = src[i, 0:2] for i < n ((n, 2) arrays)."""
     for i in range(n):
