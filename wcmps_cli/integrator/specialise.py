@@ -16,7 +16,7 @@ before, and a step gives the same bits as the generic ``stepper.advance``.  ``pl
 branch, because the plan loses its gate in the middle of a run (the gate is removed once it has cleared the
 material) and the gate's terms are small.
 
-The generic ``stepper.advance`` stays: one compile (about 55 s on two cores) serves every plan.
+The generic ``stepper.advance`` stays: one compile (about 65 s on two cores) serves every plan.
 :func:`step_function` takes it where it is cached and the plan's own step is not (``wcmps compile`` without a
 case compiles it), and ``WCMPS_STEP`` (environment) can ask for either form.
 """
@@ -174,7 +174,7 @@ def _has_entries(dispatcher) -> bool | None:
 def compile_estimate(plan: StepPlan) -> float:
     """Seconds a cold compile of the step of ``plan`` takes on 2 cores (measured, docs/numerics.md), about."""
     if step_function(plan) is stepper.advance:
-        return 55.0
+        return 65.0
     return (
         20.0
         + 10.0 * plan.rheology
