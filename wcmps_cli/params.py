@@ -61,6 +61,7 @@ class Eos(NamedTuple):
     beta: float  # free surface where n* < beta n0 [-]
     clip: bool  # negative pressures set to zero
     rho0: np.ndarray  # (n_phases,) reference (bulk) density [kg/m^3]
+    diffusion: float  # density diffusion delta h c0 2d/(lambda n0), h = re/2, of the continuity density (M9) [1/s]
 
 
 class Forces(NamedTuple):
@@ -170,6 +171,16 @@ class Collision(NamedTuple):
     restitution: float  # [-]
 
 
+class Shifting(NamedTuple):
+    """Fickian particle shifting (model M8, physics/shifting.py); the step runs it only when the plan says so."""
+
+    rate: float  # D/dt = A re U with U = c0/10 [m^2/s]
+    max_shift: float  # cap on one step's shift [m]
+    surface_ratio: float  # below this n/n0: shifted along the free surface only [-]
+    isolated_ratio: float  # below this n/n0: not shifted [-]
+    phases: np.ndarray  # (n_phases,) int64: 1 for a shifted phase (Newtonian), else 0
+
+
 class Implicit(NamedTuple):
     """CG settings of the implicit viscous step (model M5)."""
 
@@ -195,6 +206,7 @@ class Params(NamedTuple):
     guards: Guards
     collision: Collision
     implicit: Implicit
+    shifting: Shifting
 
 
 def periodic_period(case: Case) -> float:
@@ -331,6 +343,7 @@ def from_case(case: Case) -> Params:
             beta=num.free_surface_beta,
             clip=num.clip_negative_pressure,
             rho0=rho0,
+            diffusion=num.density_diffusion * 0.5 * re * c0 * 2.0 * 2 / (lam * n0),
         ),
         forces=Forces(gx=float(case.gravity[0]), gy=float(case.gravity[1]), g_abs=case.g_abs, ramp=num.gravity_ramp),
         viscosity=Viscosity(
@@ -386,6 +399,13 @@ def from_case(case: Case) -> Params:
             max_iterations=num.implicit_solver.max_iterations,
             theta=num.implicit_solver.theta,
             warm_start=num.implicit_solver.warm_start,
+        ),
+        shifting=Shifting(
+            rate=num.particle_shifting.coefficient * re * c0 / 10.0,
+            max_shift=num.particle_shifting.max_shift * dl,
+            surface_ratio=num.particle_shifting.surface_ratio,
+            isolated_ratio=num.particle_shifting.isolated_ratio,
+            phases=(rh["law"] == Law.NEWTONIAN).astype(np.int64),
         ),
     )
 

@@ -43,11 +43,19 @@ def _with_checkpoints(run: Run, folder: Path) -> Checkpointer:
     return ck
 
 
-@pytest.mark.parametrize("with_case", [False, True], ids=["stored_case", "given_case"])
-def test_restart_is_bit_identical(tmp_path, with_case):
+# The continuity density is carried in the pressure (physics/continuity.py): a restart must continue it exactly.
+CARRIED = ("numerics.density=continuity", "numerics.particle_shifting.enabled=true")
+
+
+@pytest.mark.parametrize(
+    "with_case, numerics",
+    [(False, ()), (True, ()), (True, CARRIED)],
+    ids=["stored_case", "given_case", "continuity_density_and_shifting"],
+)
+def test_restart_is_bit_identical(tmp_path, with_case, numerics):
     """Given a direct run to T_END and a run to T_MID, checkpointed and restored into a
     fresh Run, then continued: the final x, v, p, probe and health rows and step count are identical."""
-    case = coarse_case(f"numerics.end_time={T_END}")
+    case = coarse_case(f"numerics.end_time={T_END}", *numerics)
     direct = Run(case)
     _with_checkpoints(direct, tmp_path / "direct")
     direct.run()

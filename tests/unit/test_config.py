@@ -9,7 +9,7 @@ from wcmps_cli.config import CaseError, case_from_text, case_to_yaml, load_case
 from wcmps_cli.config.schema import SCHEMA_PATH, schema_is_current, schema_text
 from wcmps_cli.studies import is_study_file, load_study, study_runs
 
-from ..helpers import CASES, ROOT, STRESS_SUITE, WATER, case_files, study_files
+from ..helpers import CASES, ROOT, STRESS_SUITE, TWO_LAYER, WATER, case_files, study_files
 
 pytestmark = pytest.mark.unit
 
@@ -109,3 +109,13 @@ def test_case_file_is_not_a_study_file(tmp_path):
     (tmp_path / "list.yaml").write_text("- a\n- b\n")
     assert not is_study_file(tmp_path / "list.yaml")
     assert is_study_file(STRESS_SUITE)
+
+
+def test_continuity_density_is_refused_in_a_scene_of_two_densities():
+    with pytest.raises(CaseError, match=r"numerics.density: continuity"):
+        load_case(TWO_LAYER, ["numerics.density=continuity"])
+
+
+def test_shifting_ratios_must_be_ordered():
+    with pytest.raises(CaseError, match=r"numerics.particle_shifting(.|\n)*isolated_ratio"):
+        load_case(WATER, ["numerics.particle_shifting.isolated_ratio=0.99"])

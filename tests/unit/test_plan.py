@@ -212,8 +212,17 @@ def test_as_codes_spells_every_field():
         "bed_shear": False,
         "artificial_viscosity": "corrected",  # auto: no Newtonian fluid in the scene
         "smooth_interface": False,  # one phase
+        "shifting": False,  # off by default, and only for Newtonian fluids
+        "continuity_density": False,
     }
     assert set(codes) == set(StepPlan._fields)
+
+
+def test_shifting_runs_only_for_a_newtonian_fluid_and_continuity_when_asked():
+    on = ("numerics.particle_shifting.enabled=true", "numerics.density=continuity")
+    water = plan_of(WATER, *on)
+    assert water.shifting and water.continuity_density
+    assert not plan_of(COLLAPSE, PAPER_BEADS, *on).shifting  # a granular material is not shifted
 
 
 @pytest.mark.parametrize(

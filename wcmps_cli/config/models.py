@@ -416,6 +416,38 @@ class Collision(Strict):
     restitution: float = Field(0.2, ge=0.0, le=1.0, description="coefficient of restitution e [-]")
 
 
+class ParticleShifting(Strict):
+    """Fickian particle shifting of the Newtonian fluids' particles (model M8; Lind et al. 2012, Sun et al. 2017)."""
+
+    enabled: bool = Field(False, description="shift the particles of every Newtonian fluid after each step")
+    coefficient: float = Field(
+        2.0,
+        gt=0.0,
+        le=10.0,
+        description="A in the shifting diffusivity D = A re U dt, U = c0/10 (Sun et al. 2017: 2) [-]",
+    )
+    max_shift: float = Field(
+        0.1, gt=0.0, le=0.5, description="largest shift of a particle in one step, in units of dl [-]"
+    )
+    surface_ratio: float = Field(
+        0.98,
+        gt=0.5,
+        le=1.0,
+        description="below this n/n0 a particle is near the free surface: shifted along it only [-]",
+    )
+    isolated_ratio: float = Field(
+        0.5, ge=0.0, lt=1.0, description="below this n/n0 (a splash) a particle is not shifted [-]"
+    )
+
+    @model_validator(mode="after")
+    def _ratios_ordered(self):
+        if self.isolated_ratio >= self.surface_ratio:
+            raise ValueError(
+                f"isolated_ratio ({self.isolated_ratio}) must be below surface_ratio ({self.surface_ratio})"
+            )
+        return self
+
+
 class ImplicitSolver(Strict):
     """Conjugate-gradient settings of the implicit viscous step (``numerics.viscous_integration: implicit``)."""
 
@@ -460,6 +492,20 @@ class Numerics(Strict):
         "hydrostatic = over material neighbours only, each p_j carried to the particle's height along the pair's "
         "hydrostatic gradient, p_j - rho_ij g.r_ij (exact for a material at rest where the stencil is cut, blind to "
         "the wall rows' pressure)",
+    )
+    density: Literal["summation", "continuity"] = Field(
+        "summation",
+        description="number density of the material particles: summation = sum_j W_ij at every step (model Eq. 10, "
+        "the paper); continuity = carried by its rate, the time derivative of the summation, with density "
+        "diffusion (density_diffusion); the free-surface rule then applies to the wall rows only (one material "
+        "only; docs/numerics.md, model M9)",
+    )
+    density_diffusion: float = Field(
+        0.1,
+        ge=0.0,
+        le=1.0,
+        description="delta of the density diffusion delta h c0 laplacian(n - n_hydrostatic), h = re/2, with "
+        "density: continuity (Antuono et al. 2010: 0.1) [-]",
     )
     pressure_gradient: Literal["min", "plain"] = Field(
         "min", description="min: (p_j - min p) stabilised form (Koshizuka & Oka 1996); plain: (p_j - p_i)"
@@ -506,6 +552,7 @@ class Numerics(Strict):
     )
     implicit_solver: ImplicitSolver = Field(default_factory=ImplicitSolver)
     collision: Collision = Field(default_factory=Collision)
+    particle_shifting: ParticleShifting = Field(default_factory=ParticleShifting)
     neighbour_skin: float = Field(
         0.3, ge=0.0, le=2.0, description="Verlet skin of the neighbour list in units of dl [-]"
     )
@@ -658,6 +705,11 @@ class Case(Strict):
                         f"geometry.gate: the gate slab [{g.x}, {g.x + thick:g}] cuts geometry.blocks.{k} ('{b.name}')"
                     )
         self._check_erosion()
+        if self.numerics.density == "continuity" and len({m.density for m in self.materials.values()}) > 1:
+            raise ValueError(
+                "numerics.density: continuity is built for materials of one density; a scene of several (water and "
+                "sediment) keeps the summation (numerics.density: summation)"
+            )
         if not math.isfinite(self.numerics.end_time):
             raise ValueError("numerics.end_time must be finite")
         self._check_gauges()

@@ -60,6 +60,8 @@ class StepPlan(NamedTuple):
     bed_shear: bool  # the log-law bed shear stress acts between the water and the bed surface (E5)
     artificial_viscosity: int  # ArtificialViscosity: where alpha c0 dl acts
     smooth_interface: bool = False  # pressure and collisions across phases along the interface normal only
+    shifting: bool = False  # Fickian particle shifting of the Newtonian fluids (model M8)
+    continuity_density: bool = False  # the material rows' number density carried by its rate, with diffusion (M9)
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -97,6 +99,8 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         artificial_viscosity=int(art),
         smooth_interface=len({m.density for m in mats}) > 1
         and (num.phase_interface == "smooth" or (num.phase_interface == "auto" and bool(_eroding(mats)))),
+        shifting=num.particle_shifting.enabled and any(m.rheology.model == "newtonian" for m in mats),
+        continuity_density=num.density == "continuity",
     )
 
 
@@ -252,6 +256,8 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
         steps.append(("elastic stress", f"Jaumann-rate Hooke update, radial return onto tau_y; MPS div(s){share}"))
     steps.append(("prediction", "u* = u + dt (a_visc + g), r* = r + dt u*"))
     density = "n* and Tait pressure" + (" with smoothed reference density <rho>" if plan.multiphase else "")
+    if plan.continuity_density:
+        density = "n* = n + dt Dn/Dt with density diffusion (wall rows: summation), Tait pressure"
     steps.append(("density and EOS", density))
     steps.append(("ghost pressure", "wall pressure continued hydrostatically"))
     if plan.artificial_viscosity == ArtificialViscosity.BULK:
@@ -263,9 +269,15 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
     normal = ", along the interface normal across phases" if plan.smooth_interface else ""
     steps.append(("pressure gradient", f"{grad} form{pair}{normal}"))
     steps.append(("correction", "u += dt a_p, r += dt^2 a_p"))
+    if plan.continuity_density:
+        steps.append(("density update", "n += dt Dn/Dt of the correction's displacement; p = Tait(n)"))
     if plan.collisions:
         normal = "; across phases along the interface normal" if plan.smooth_interface else ""
         steps.append(("collisions", f"inelastic, between particles closer than the collision distance{normal}"))
+    if plan.shifting:
+        steps.append(
+            ("particle shifting", "Newtonian fluids: r -= A re (c0/10) dt grad C, along the free surface there")
+        )
     return [{"term": t, "form": f} for t, f in steps]
 
 

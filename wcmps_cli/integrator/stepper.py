@@ -53,6 +53,12 @@ from ..physics.bed_mobility import (
 )
 from ..physics.boundaries import extrapolate_ghost_pressure, face_noslip_velocity, move_gate, set_gate_velocity
 from ..physics.collision import apply_collision, collision_velocity
+from ..physics.continuity import (
+    add_correction_compression,
+    continuity_density,
+    pressure_of_density,
+    start_density,
+)
 from ..physics.elasticity import (
     add_elastic_stress_acceleration,
     corrected_strain_rate_and_pressure,
@@ -83,6 +89,7 @@ from ..physics.rheology import (
     viscous_acceleration_variable,
     viscous_stress,
 )
+from ..physics.shifting import apply_shift, shifting_displacement
 from ..physics.viscosity import viscous_acceleration_uniform
 from .energy import increment_work, kinetic_energy, pair_shear_work, prediction_work
 from .implicit_viscosity import implicit_viscous_acceleration
@@ -164,7 +171,7 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         # 5. density and pressure at r*
         reuse = plan.erosion and wk.builds[0] == density_build
         steady = gx == g_last[0] and gy == g_last[1]
-        pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse, steady, prm, wk, p)
+        pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse, steady, prm, wk, p)
         density_build = wk.builds[0]
         g_last = (gx, gy)
         # 6. pressure correction (with the bulk viscosity, if any)
@@ -173,8 +180,12 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
             bulk_viscosity_term(plan, x, v, kind, phase, n_mat, n_press, dt, prm, wk)
         wk.energy[Energy.PRESSURE] += increment_work(v, wk.acc, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
         correct(x, v, wk.acc, dt, n_mat, prm.grid.lo0, prm.grid.period)
+        if plan.continuity_density:  # the compression of the correction's displacement; p^{m+1} carries n^{m+1}
+            density_update_term(x, phase, n_mat, dt, prm, wk, p)
         if plan.collisions:
             collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk)
+        if plan.shifting:  # positions only: momentum and kinetic energy unchanged (model M8)
+            shifting_term(x, phase, n_mat, n_press, dt, prm, wk)
         # clock, guards, gate
         clock[0] = t_stop if lands else t + dt
         clock[1] = dt
@@ -527,7 +538,7 @@ def commit_prediction(x, v, x_pred, acc, gx, gy, dt, n_mat):
 
 # --------------------------------------------------------------------------- 5-6. pressure and correction
 @njit(cache=True, inline="always")
-def pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse_still, steady, prm, wk, p):
+def pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse_still, steady, prm, wk, p):
     """n* and the EOS pressure at r* for material and wall rows, then the ghost pressures (model Eq. 13, M1).
 
     ``reuse_still``: the rows marked in ``wk.still`` keep n*, <rho> and p of the last step (see :func:`advance`);
@@ -543,6 +554,18 @@ def pressure_term(plan, x, kind, phase, n_press, gx, gy, reuse_still, steady, pr
             x, kind, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0,
             eos.c0, eos.beta, eos.clip, wk.still, reuse_still, wk.nd, wk.rho_ref, p, wk.kept,
         )  # fmt: skip
+    elif plan.continuity_density:  # material rows: n* = n^m + dt Dn/Dt (M9); wall rows: summation
+        start_density(
+            x, phase, p, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0,
+            eos.c0, wk.nd,
+        )  # fmt: skip
+        continuity_density(
+            x, v, wk.nd, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0,
+            eos.diffusion, eos.c0, gx, gy, dt, eos.beta, wk.scratch,
+        )  # fmt: skip
+        copy_values(wk.scratch, wk.nd, n_mat)
+        pressure_of_density(wk.nd, phase, 0, n_mat, lat.n0, eos.rho0, eos.c0, eos.beta, False, eos.clip, p)
+        pressure_of_density(wk.nd, phase, n_mat, n_press, lat.n0, eos.rho0, eos.c0, eos.beta, True, eos.clip, p)
     else:
         density_and_pressure(
             x, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0, eos.c0,
@@ -607,6 +630,14 @@ def correct(x, v, acc, dt, n_mat, lo0, period):
 
 
 @njit(cache=True, inline="always")
+def density_update_term(x, phase, n_mat, dt, prm, wk, p):
+    """n^{m+1} = n* + the compression of the correction's displacement dt u' (model M9); p^{m+1} = Tait(n^{m+1})."""
+    lat, eos = prm.lattice, prm.eos
+    add_correction_compression(x, wk.acc, wk.nd, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, dt)
+    pressure_of_density(wk.nd, phase, 0, n_mat, lat.n0, eos.rho0, eos.c0, eos.beta, False, eos.clip, p)
+
+
+@njit(cache=True, inline="always")
 def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
     """Inelastic collisions of particles closer than the collision distance (model M3); held grains stay put."""
     col = prm.collision
@@ -616,6 +647,17 @@ def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
     )  # fmt: skip
     wk.energy[Energy.COLLISION] += increment_work(v, wk.acc, 1.0, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
     apply_collision(x, v, wk.acc, dt, n_mat, prm.grid.lo0, prm.grid.period)
+
+
+@njit(cache=True, inline="always")
+def shifting_term(x, phase, n_mat, n_press, dt, prm, wk):
+    """Fickian particle shifting of the Newtonian fluids' particles, D = A re (c0/10) dt (model M8)."""
+    sh, lat = prm.shifting, prm.lattice
+    shifting_displacement(
+        x, phase, wk.nd, sh.phases, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0,
+        sh.rate * dt, sh.max_shift, sh.surface_ratio, sh.isolated_ratio, wk.acc,
+    )  # fmt: skip
+    apply_shift(x, wk.acc, n_mat, prm.grid.lo0, prm.grid.period)
 
 
 # --------------------------------------------------------------------------- guards
