@@ -59,7 +59,7 @@ def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict
             s.x, s.v, wk.acc, 0.0, 0.0, 0.0, n_mat, prm.grid.lo0, prm.grid.period, wk.x_pred
         ),
         "pressure": lambda: stepper.pressure_term(
-            plan, s.x, s.kind, s.phase, n_press, g.gx, g.gy, reuse, False, prm, wk, s.p
+            plan, s.x, s.v, s.kind, s.phase, n_mat, n_press, g.gx, g.gy, sim.clock.dt, reuse, False, prm, wk, s.p
         ),
         "pressure_gradient": lambda: stepper.pressure_gradient_term(
             plan, s.p, s.x, s.kind, s.phase, n_mat, reuse, prm, wk
@@ -76,6 +76,10 @@ def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict
             s.v, s.x, s.kind, s.phase, wk.nbr, wk.nbr_count, n_mat, col.distance, col.restitution, prm.grid.period,
             prm.eos.rho0, wk.held, plan.erosion, wk.normal, plan.smooth_interface, wk.acc,
         )  # fmt: skip
+    if plan.continuity_density:
+        calls["density_update"] = lambda: stepper.density_update_term(s.x, s.phase, n_mat, sim.clock.dt, prm, wk, s.p)
+    if plan.shifting:
+        calls["shifting"] = lambda: stepper.shifting_term(x_copy, s.phase, n_mat, n_press, sim.clock.dt, prm, wk)
     if plan.erosion:
         calls["bed_mobility"] = lambda: stepper.bed_mobility_term(s.x, s.v, s.kind, s.phase, n_mat, n_press, prm, wk)
     stepper.rebuild_neighbours(x_copy, n_press, prm, wk)

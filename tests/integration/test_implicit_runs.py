@@ -33,6 +33,9 @@ def _shear_decay(integration: str, t_end: float, steps: int = 1, theta: float = 
             f"numerics.end_time={t_end!r}",
             "output.sample_interval=1.0",
             "analysis=null",
+            # the boundary rows at rest: the viscous operator is then one matrix, whose eigenmode both integrators
+            # follow exactly (the face walls' boundary velocities are extrapolated from the last step's)
+            "geometry.walls.slip=no_slip",
         ],
     )
     sim = Simulation(case)

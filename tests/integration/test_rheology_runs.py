@@ -16,8 +16,21 @@ from ..helpers import COLLAPSE, PAPER_BEADS, POISEUILLE
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
 
-def test_coarse_bingham_poiseuille():
-    """dl = 2 mm (h/dl = 5, 10 particles across), to t nu/h^2 = 2 (~8,000 steps, a few seconds once compiled).
+def test_coarse_bingham_poiseuille_with_the_default_face_walls():
+    """The default walls (no_slip_face) put u = 0 on the wall faces: at h/dl = 5 the profile is within 5 % (L2)
+    of the exact one for the geometric channel h, and the plug half-width within half a spacing."""
+    case = load_case(POISEUILLE)
+    assert case.geometry.walls.slip == "no_slip_face"
+    run = Run(case)
+    run.run()
+    m = run.metrics()
+    assert m["u_l2_rel"] < 0.05
+    assert m["plug_width_error"] < 0.5 * case.numerics.dl / run.probe.h
+
+
+def test_coarse_bingham_poiseuille_with_wall_row_no_slip():
+    """dl = 2 mm (h/dl = 5, 10 particles across), to t nu/h^2 = 2 (~8,000 steps, a few seconds once compiled),
+    with the boundary rows at rest (``no_slip``).
 
     Tolerances, fixed from the error budget before looking at the result:
     - The wall-particle model puts the discrete no-slip plane on the wall row, dl/2 outside the
@@ -28,7 +41,7 @@ def test_coarse_bingham_poiseuille():
       start-up residual (< 1 %) and the MPS discretisation across the yield surface and near the
       wall, O((dl/h)^2) = 4 %: at most 10 % in all; plug half-width within one spacing (dl/h = 0.2).
     """
-    case = load_case(POISEUILLE)
+    case = load_case(POISEUILLE, ["geometry.walls.slip=no_slip"])
     run = Run(case)
     run.run()
     m = run.metrics()

@@ -68,8 +68,11 @@ def test_health_of_the_coarse_dam_break(coarse_dambreak):
     - energy_growth: the flow only dissipates, so the energy must not rise after any earlier minimum by more
       than the 1 % of the released energy that analysis/health.py names as the sign of injected energy;
     - escaped: no particle passes a wall;
-    - max_density_deviation: compressed somewhere (> 0), and below 0.05, five times the design value
-      (U/c0)^2 = 1 % of c0 = 10 U and a quarter of the guard (numerics.max_density_deviation = 0.2);
+    - max_density_deviation: compressed somewhere (> 0), and below the water-hammer compression U/c0 of an
+      impact at the largest speed U (here about 1/6; the guard, numerics.max_density_deviation, is 0.2).  The
+      run-up at the far wall is such an impact: its sampled peak scatters from 0.023 to 0.057 when the CFL number
+      moves by 1 % (face walls; 0.031-0.037 with no_slip, session 11), so the design value (U/c0)^2 = 1 % of the
+      flow's dynamic pressure, times 5, which this bound was before, does not bound it;
     - c0_over_max_speed: above half the design margin of 10 (the Ritter front 2 sqrt(g H) alone gives 7).
     """
     run = Run(coarse_dambreak)
@@ -78,8 +81,8 @@ def test_health_of_the_coarse_dam_break(coarse_dambreak):
     assert set(h) == {"max_density_deviation", "energy_growth", "escaped", "c0_over_max_speed"}
     assert 0.0 <= h["energy_growth"] < 0.01
     assert h["escaped"] == 0
-    assert 0.0 < h["max_density_deviation"] < 0.05
     assert h["c0_over_max_speed"] > 5.0
+    assert 0.0 < h["max_density_deviation"] < 1.0 / h["c0_over_max_speed"]
     assert run.summary()["health"] == h
     n_samples = round(coarse_dambreak.numerics.end_time / coarse_dambreak.output.sample_interval) + 1
     assert len(run.health.rows) == n_samples

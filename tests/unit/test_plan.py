@@ -49,8 +49,17 @@ SHIPPED = {
 WATER_ABOVE = {"erosional_dambreak_spinewine2007", "erosional_dambreak_fraccarollo2002", "sheet_flow_channel"}
 # a rigid bed eroded at its surface, with the log-law bed shear (model E1-E5)
 ERODING = {"erosional_dambreak_spinewine2007", "erosional_dambreak_fraccarollo2002", "sheet_flow_channel"}
-# no slip on the wall faces (Morris et al. 1997) rather than on the wall rows
-FACE_NOSLIP = {"poiseuille_periodic"}
+# no slip on the wall faces (Morris et al. 1997, the default) rather than on the wall rows: the cases that keep
+# the default or name it
+FACE_NOSLIP = {
+    "poiseuille_periodic",
+    "dambreak_water",
+    "hydrostatic_tank",
+    "poiseuille_bingham",
+    "two_layer_rest",
+    "dambreak_obstacle",
+    "granular_incline",
+}
 # the spacing of the plan check where 1 cm does not fit (a periodic channel's period is whole spacings, >= 3 r_list)
 COARSE_DL = {"poiseuille_periodic": 0.001}
 ELASTIC = "materials.beads.rheology.elasticity={shear_modulus: auto}"

@@ -86,9 +86,13 @@ def test_the_water_step_calls_only_its_terms():
     """The water dam break runs no rheology, elasticity, multiphase, erosion or implicit term: the step numba
     compiles for it does not call them (the generic step calls them all)."""
     called = _called(specialised_source(build_plan(load_case(WATER))))
-    assert {"viscous_acceleration_uniform", "density_and_pressure", "pressure_acceleration", "collision_velocity"} <= (
-        called
-    )
+    assert {
+        "viscous_acceleration_uniform",
+        "density_and_pressure",
+        "pressure_acceleration",
+        "collision_velocity",
+        "face_noslip_velocity",  # the default walls (no_slip_face)
+    } <= called
     absent = {
         "strain_rate",
         "material_viscosity",
@@ -98,7 +102,8 @@ def test_the_water_step_calls_only_its_terms():
         "pressure_acceleration_multiphase",
         "bed_shields_number",
         "implicit_viscous_acceleration",
-        "face_noslip_velocity",
+        "shifting_displacement",
+        "continuity_density",
     }
     assert not called & absent, called & absent
     generic = _called(ast.unparse(ast.parse(open(stepper.__file__).read())))

@@ -262,9 +262,9 @@ class Walls(Strict):
     bottom: bool = True
     top: bool = False
     slip: Literal["no_slip", "no_slip_face", "free_slip"] = Field(
-        "no_slip",
+        "no_slip_face",
         description="no_slip: boundary particles at rest (zero velocity on the wall row, dl/2 outside the face); "
-        "no_slip_face: boundary velocities extrapolated so that u = 0 on the face (Morris et al. 1997); "
+        "no_slip_face (default): boundary velocities extrapolated so that u = 0 on the face (Morris et al. 1997); "
         "free_slip: boundary particles left out of the viscous terms",
     )
     layers: int | Literal["auto"] = Field(
