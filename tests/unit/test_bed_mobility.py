@@ -356,3 +356,50 @@ def test_calm_rows_are_still_rows_whose_pressures_were_all_kept_and_ghosts_follo
     np.testing.assert_array_equal(flags, [1, 0, 1, 0, 1])
     bm.keep_ghost_flags(flags, mirror, 2, False)
     np.testing.assert_array_equal(flags, [1, 0, 0, 0, 1])
+
+
+def _bed(dl, slope, jitter, ncol=30, nrow=6, seed=0):
+    """Sediment rows of a bed whose surface rises at ``slope``, jittered by ``jitter`` dl, one water row above."""
+    rng = np.random.default_rng(seed)
+    xs, kinds = [], []
+    for c in range(ncol):
+        x0 = (c + 0.5) * dl
+        base = slope * x0
+        for r in range(nrow):
+            xs.append((x0, base + (r + 0.5) * dl))
+            kinds.append(Kind.SEDIMENT)
+        xs.append((x0, base + (nrow + 0.5) * dl))
+        kinds.append(Kind.FLUID)
+    x = np.array(xs)
+    sed = np.array(kinds) == Kind.SEDIMENT
+    x[sed] += rng.uniform(-jitter, jitter, (int(sed.sum()), 2)) * dl
+    order = np.argsort(np.array(kinds), kind="stable")  # material rows: water first, as the state stores them
+    return x[order], np.array(kinds, np.int8)[order]
+
+
+@pytest.mark.parametrize("slope", [0.0, 0.2])
+def test_bed_surface_normals_follow_the_bed_and_not_its_particles(slope):
+    dl = 0.01
+    x, kind = _bed(dl, slope, 0.25)
+    n = len(x)
+    ns = 30
+    start, order = np.zeros(ns + 1, np.int32), np.zeros(n, np.int32)
+    bin_strips(x, n, 0.0, dl, start, order)
+    top = np.full(ns, -math.inf)
+    for s in range(ns):
+        rows = order[start[s] : start[s + 1]]
+        sed = rows[kind[rows] == Kind.SEDIMENT]
+        top[s] = x[sed, 1].max() + 0.5 * dl
+    normal = np.zeros((n, 2))
+    normal[:, 1] = 0.5  # a marker: rows the kernel leaves alone
+    bm.bed_surface_normals(x, kind, n, 0.0, dl, 0.0, top, 4, 0.031, normal)
+    strip = np.minimum((x[:, 0] / dl).astype(int), ns - 1)
+    depth = top[strip] - x[:, 1]
+    surface = (kind == Kind.SEDIMENT) & (depth < 0.031) & (depth >= 0.5 * dl - 1e-9 * dl)
+    inner = surface & (strip >= 4) & (strip < ns - 4)
+    tilt = np.degrees(np.arctan2(normal[inner, 0], -normal[inner, 1]))
+    assert np.all(np.abs(np.hypot(*normal[surface].T) - 1.0) < 1e-12)
+    assert abs(np.mean(tilt) - np.degrees(np.arctan(slope))) < 1.0  # the slope of the bed, towards it
+    assert np.sqrt(np.mean((tilt - np.mean(tilt)) ** 2)) < 2.5  # the particle jitter of dl/4: kernel normals 12 deg
+    assert np.all(normal[kind == Kind.FLUID, 1] == 0.5)  # water rows left alone
+    assert np.all(normal[(kind == Kind.SEDIMENT) & (depth >= 0.031), 1] == 0.5)  # deep grains too

@@ -530,9 +530,10 @@ class Numerics(Strict):
         "auto",
         description="how the pressure and the collisions act between particles of two phases (water and "
         "sediment): particle = along each pair's offset r_ij, so a disordered grain surface is a particle-scale "
-        "roughness to the water; smooth = along the interface normal of the pair (the gradient of the reference "
-        "density over the kernel), so the bed's roughness acts only through the bed-shear law (held bed grains keep "
-        "the particle form); auto = smooth in a scene with an eroding bed, particle otherwise (docs/numerics.md)",
+        "roughness to the water; smooth = along the interface normal of the pair (of a bed surface grain: the bed's "
+        "shape over 2 ceil(re/dl) + 1 strips; else the gradient of the reference density over the kernel), with the "
+        "gradient along the interface taken from the same-phase pairs, so the bed's roughness acts only through the "
+        "bed-shear law; auto = smooth in a scene with an eroding bed, particle otherwise (docs/numerics.md)",
     )
     viscosity_mean: Literal["own", "arithmetic", "harmonic"] = Field(
         "harmonic",

@@ -46,6 +46,7 @@ from ..physics.acoustic import (
 from ..physics.bed_mobility import (
     add_bed_shear,
     bed_shields_number,
+    bed_surface_normals,
     hold_resting_bed,
     hold_rows,
     keep_ghost_flags,
@@ -605,6 +606,11 @@ def pressure_gradient_term(plan, p, x, kind, phase, n_mat, reuse_still, prm, wk)
                 x, kind, phase, eos.rho0, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, wk.still,
                 reuse_still, wk.normal,
             )  # fmt: skip
+            if plan.erosion:  # the bed's surface grains: the normal of the bed's shape (every row, every step)
+                bed_surface_normals(
+                    x, kind, n_mat, prm.grid.lo0, lat.dl, prm.grid.period, wk.strip_bed_top,
+                    int(math.ceil(lat.re / lat.dl)), lat.re, wk.normal,
+                )  # fmt: skip
         pressure_acceleration_multiphase(
             p, x, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, lat.n0, lat.dim,
             eos.rho0, plan.pressure_gradient, wk.held, plan.erosion, wk.normal, plan.smooth_interface, wk.acc,

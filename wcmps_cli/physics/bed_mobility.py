@@ -51,6 +51,7 @@ from numba import njit, prange
 
 from ..codes import Kind
 from ..neighbours.cell_list import cell_index
+from ..neighbours.periodic import wrapped_cell
 from ..operators.rows import interleaved_row
 
 KARMAN = 0.41  # von Karman's constant [-]
@@ -176,6 +177,52 @@ def hold_resting_bed(
             stood[i] = was_held
             v[i, 0] = 0.0
             v[i, 1] = 0.0
+
+
+@njit(cache=True)
+def bed_surface_normals(x, kind, n_mat, lo0, dl, period, top, half_width, reach, normal):
+    """Interface normals of the bed's surface grains from the shape of the bed, not from its particles [-].
+
+    A sediment particle i in strip s whose bed surface z_b = top[s] (E1, :func:`bed_shields_number`) lies above
+    it by less than ``reach`` [m], and which is not above the bed (y_i <= z_b - dl/2: a grain in suspension keeps
+    its kernel normal), takes the normal of the least-squares line through the strip tops s - w .. s + w
+    (w = ``half_width``, strips with no bed left out; at least three needed, else the kernel normal stays):
+    n = (z', -1)/sqrt(1 + z'^2), towards the bed.  The kernel normal of :func:`~wcmps_cli.physics.multiphase.
+    interface_normals` follows the particles: over grains jittered by dl/4 and water that fills their gaps it
+    tilts by 12 deg rms (dl = 1 cm), and across a held bed that tilt is a particle-scale roughness which took the
+    dam-break front from 0.62 to 0.37 of Ritter's distance at 1 s; the line over 2 w + 1 strips tilts by about
+    1 deg (docs/numerics.md, "Where the front's momentum goes").  The water's rows are left as they are (a
+    cross-phase pair takes the normal of its sediment particle).  period : x period [m] (0: none): the strips wrap.
+    """
+    ns = top.shape[0]
+    for i in range(n_mat):
+        if kind[i] != Kind.SEDIMENT:
+            continue
+        s = cell_index(x[i, 0], lo0, dl, ns)
+        z_b = top[s]
+        if not (math.isfinite(z_b) and x[i, 1] <= z_b - 0.5 * dl + 1e-9 * dl and z_b - x[i, 1] < reach):
+            continue
+        sum_o = 0.0
+        sum_z = 0.0
+        sum_oo = 0.0
+        sum_oz = 0.0
+        count = 0
+        for o in range(-half_width, half_width + 1):
+            c = wrapped_cell(s + o, ns, period > 0.0)
+            if c < 0 or not math.isfinite(top[c]):
+                continue
+            sum_o += o
+            sum_z += top[c]
+            sum_oo += o * o
+            sum_oz += o * top[c]
+            count += 1
+        if count < 3:
+            continue
+        den = count * sum_oo - sum_o * sum_o
+        slope = (count * sum_oz - sum_o * sum_z) / (den * dl)
+        norm = math.sqrt(1.0 + slope * slope)
+        normal[i, 0] = slope / norm
+        normal[i, 1] = -1.0 / norm
 
 
 @njit(cache=True)

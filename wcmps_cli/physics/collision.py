@@ -54,7 +54,7 @@ def collision_velocity(
             if r2 >= r2c or r2 == 0.0:
                 continue
             if smooth and kind[j] < N_MATERIAL_KINDS and phase[j] != phase[i]:
-                dx, dy = interface_offset(normal, rho0, phase, held, skip_held, i, j, dx, dy)
+                dx, dy, _, _ = interface_offset(normal, rho0, phase, i, j, dx, dy)
                 r = math.sqrt(dx * dx + dy * dy)
                 if r == 0.0:
                     continue

@@ -134,33 +134,36 @@ def interface_normals(x, kind, phase, rho0, nbr, nbr_count, n_mat, re, kernel, p
 
 
 @njit(cache=True, inline="always")
-def interface_offset(normal, rho0, phase, held, skip_held, i, j, dx, dy):
-    """The pair offset r_ij = (dx, dy) [m] projected on the interface normal of the pair [m]: that of its particle
-    of the denser phase (:func:`interface_normals`), so that i and j see the same normal (the pair force stays
-    antisymmetric).  The denser particle's normal is the smooth one: in its kernel only the lighter phase's
-    particles differ in density, while a water particle over a rough grain surface sums the rough grains (tilted
-    by 8 deg rms over grains jittered by dl/4, against 0.6 deg for the grains' own: tests/unit/test_multiphase.py).
-    r_ij itself where the normal vanishes, and, with ``skip_held``, where that particle is a held bed grain (model
-    E4: the held bed is the initial lattice, over which the particle form carries the wave as a wall floor would and
-    the projection slows it by 7 %: docs/numerics.md)."""
+def interface_offset(normal, rho0, phase, i, j, dx, dy):
+    """The pair offset r_ij = (dx, dy) [m] projected on the interface normal of the pair [m], and that normal [-]:
+    (px, py, mx, my).  The normal is that of the pair's particle of the denser phase, so that i and j see the same
+    one (the pair force stays antisymmetric): the grain's normal of the bed's shape where it is a bed surface grain
+    (:func:`~wcmps_cli.physics.bed_mobility.bed_surface_normals`), else its kernel normal
+    (:func:`interface_normals`).  r_ij itself, and a zero normal, where the normal vanishes."""
     k = j if rho0[phase[j]] > rho0[phase[i]] else i
     mx = normal[k, 0]
     my = normal[k, 1]
-    m2 = mx * mx + my * my
-    m2 = 0.0 if (skip_held and held[k] != 0) else m2
+    has = mx != 0.0 or my != 0.0
     s = dx * mx + dy * my
-    return (s * mx if m2 > 0.0 else dx), (s * my if m2 > 0.0 else dy)
+    return (s * mx if has else dx), (s * my if has else dy), mx, my
 
 
 @njit(cache=True, inline="always")
-def pressure_pair_sums(
-    p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, held, skip_held, project
-):
+def pressure_pair_sums(p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, project, c):
     """The pair sums of :func:`pressure_acceleration_multiphase` over the row of i: (sum_j (p_j - p_i) f_ij r_ij w_ij,
     sum_j r_ij w_ij) with w_ij = W_ij / |r_ij|^2, f_ij = 2 / (rho_i + rho_j) across phases and ``own`` otherwise
-    [Pa m/kg / m, 1/m]; with ``project`` (a literal at each call) the cross-phase r_ij in both sums is its
-    :func:`interface_offset`.  Branch-free, so that the loop vectorises: a pair outside re has w = 0, and the
-    cross-phase factor is computed for every pair and selected."""
+    [Pa m/kg / m, 1/m].  Branch-free, so that the loop vectorises: a pair outside re has w = 0, and the cross-phase
+    factor is computed for every pair and selected.
+
+    With ``project`` (a literal at each call; the smooth phase interface) a pair across phases enters both sums
+    with its :func:`interface_offset` (r_ij . n) n: it pushes along the interface normal n only, so a rough grain
+    surface is not a roughness to the water.  Its tangential part is then missing from the gradient along the
+    interface, which the same-phase pairs alone carry: that component of their sum is divided by their own second
+    moment t . (c sum_same r r^T w) . t (c = d/n0; 1 on a full stencil, about 1/2 at a flat interface, at most a
+    factor 2.5 applied), t the tangent of the cross pairs' mean normal, so that a pressure varying along the
+    interface is still seen in full.  Without this renormalisation the projection slowed the dam-break wave over a
+    rigid grain bed by 7 % (0.617 -> 0.575 of Ritter at 1 s, dl = 1 cm); with it, 0.650, and 0.610 over a bed whose
+    surface grains are jittered by dl/4, against 0.325 with the particle form (docs/numerics.md)."""
     pi = p[i]
     rho_i = rho0[phase[i]]
     ph_i = phase[i]
@@ -168,6 +171,13 @@ def pressure_pair_sums(
     gy = 0.0
     ex = 0.0
     ey = 0.0
+    sxx = 0.0  # same-phase pairs: second moment, and their part of the gradient sum
+    sxy = 0.0
+    syy = 0.0
+    sgx = 0.0
+    sgy = 0.0
+    nbx = 0.0  # cross pairs: the sum of their normals
+    nby = 0.0
     for k in range(nbr_count[i]):
         j = nbr[i, k]
         dx = pair_dx(x[j, 0], x[i, 0], period)
@@ -178,15 +188,32 @@ def pressure_pair_sums(
         cross = 2.0 / (rho_i + rho0[pj_phase])
         across = (kind[j] < N_MATERIAL_KINDS) & (pj_phase != ph_i)
         inv = cross if across else own
+        f = (p[j] - pi) * inv * w
         if project:
-            px, py = interface_offset(normal, rho0, phase, held, skip_held, i, j, dx, dy)
+            px, py, mx, my = interface_offset(normal, rho0, phase, i, j, dx, dy)
+            sxx += 0.0 if across else w * dx * dx
+            sxy += 0.0 if across else w * dx * dy
+            syy += 0.0 if across else w * dy * dy
+            sgx += 0.0 if across else f * dx
+            sgy += 0.0 if across else f * dy
+            nbx += w * mx if across else 0.0
+            nby += w * my if across else 0.0
             dx = px if across else dx
             dy = py if across else dy
-        f = (p[j] - pi) * inv * w
         gx += f * dx
         gy += f * dy
         ex += w * dx
         ey += w * dy
+    if project:
+        nb = math.sqrt(nbx * nbx + nby * nby)
+        tx = -nby / nb if nb > 0.0 else 0.0
+        ty = nbx / nb if nb > 0.0 else 0.0
+        moment = c * (tx * tx * sxx + 2.0 * tx * ty * sxy + ty * ty * syy)
+        if moment > 0.0:
+            extra = min(1.0 / moment, 2.5) - 1.0
+            along = (sgx * tx + sgy * ty) * extra
+            gx += along * tx
+            gy += along * ty
     return gx, gy, ex, ey
 
 
@@ -226,11 +253,11 @@ def pressure_acceleration_multiphase(
         # a row with no other phase in its kernel has a zero normal: it takes the loop without the projection
         if smooth and (normal[i, 0] != 0.0 or normal[i, 1] != 0.0):
             gx, gy, ex, ey = pressure_pair_sums(
-                p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, held, skip_held, True
+                p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, True, c
             )
         else:
             gx, gy, ex, ey = pressure_pair_sums(
-                p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, held, skip_held, False
+                p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, False, c
             )
         shift = (pi - phat) / rho_i
         out[i, 0] = -c * (gx + shift * ex)
