@@ -49,7 +49,12 @@ CARRIED = ("numerics.density=continuity", "numerics.particle_shifting.enabled=tr
 
 @pytest.mark.parametrize(
     "with_case, numerics",
-    [(False, ()), (True, ()), (True, CARRIED)],
+    [
+        (False, ()),
+        (True, ()),
+        # an option off by default, whose plan is one more compile: in the validation tier (pytest -m validation)
+        pytest.param(True, CARRIED, marks=pytest.mark.validation),
+    ],
     ids=["stored_case", "given_case", "continuity_density_and_shifting"],
 )
 def test_restart_is_bit_identical(tmp_path, with_case, numerics):

@@ -18,8 +18,9 @@ pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
 def test_coarse_bingham_poiseuille_with_the_default_face_walls():
     """The default walls (no_slip_face) put u = 0 on the wall faces: at h/dl = 5 the profile is within 5 % (L2)
-    of the exact one for the geometric channel h, and the plug half-width within half a spacing."""
-    case = load_case(POISEUILLE)
+    of the exact one for the geometric channel h, and the plug half-width within half a spacing (with the
+    implicit viscous step, the regression entry's plan: one compile less)."""
+    case = load_case(POISEUILLE, ["numerics.viscous_integration=implicit"])
     assert case.geometry.walls.slip == "no_slip_face"
     run = Run(case)
     run.run()
