@@ -25,7 +25,7 @@ def test_face_noslip_moves_the_wall_to_the_face_and_converges():
         run.run()
         return run.metrics()
 
-    plain = l2()
+    plain = l2("geometry.walls.slip=no_slip")  # the wall-row condition (no longer the default)
     face = l2("geometry.walls.slip=no_slip_face")
     fine = l2("geometry.walls.slip=no_slip_face", "numerics.dl=0.001")
     assert face["u_l2_rel"] < 0.25 * plain["u_l2_rel"]
