@@ -24,6 +24,8 @@ from .physics.bed_mobility import dimensionless_grain_size, van_rijn_critical_sh
 from .physics.elasticity import numerical_shear_modulus
 from .physics.rheology import material_viscosity, mean_coefficients
 
+DIM = 2  # the lattice's dimension (2-D only: config.models refuses 3)
+
 
 class Lattice(NamedTuple):
     """Particle lattice and kernel (model section 2)."""
@@ -328,7 +330,7 @@ def from_case(case: Case) -> Params:
     margin = layers * dl
     return Params(
         lattice=Lattice(
-            dim=2,
+            dim=DIM,
             dl=dl,
             re=re,
             r_list=r_list,
@@ -343,7 +345,7 @@ def from_case(case: Case) -> Params:
             beta=num.free_surface_beta,
             clip=num.clip_negative_pressure,
             rho0=rho0,
-            diffusion=num.density_diffusion * 0.5 * re * c0 * 2.0 * 2 / (lam * n0),
+            diffusion=num.density_diffusion * 0.5 * re * c0 * 2.0 * DIM / (lam * n0),  # delta h c0 2d/(lambda n0)
         ),
         forces=Forces(gx=float(case.gravity[0]), gy=float(case.gravity[1]), g_abs=case.g_abs, ramp=num.gravity_ramp),
         viscosity=Viscosity(

@@ -44,7 +44,7 @@ def test_the_carried_density_round_trips_through_the_tait_pressure(lattice):
     *_, n0, _ = lattice
     nd = n0 * np.array([0.999, 1.0, 1.0004, 1.003])
     p = np.zeros(4)
-    pressure_of_density(nd, np.zeros(4, np.int8), 0, 4, n0, RHO0, C0, 0.97, False, False, p)
+    pressure_of_density(nd, np.zeros(4, np.int8), 4, n0, RHO0, C0, False, p)
     back = np.array([carried_number_density(q, RHO0[0], C0, n0) for q in p])
     assert np.allclose(back, nd, rtol=1e-13)
     assert p[0] < 0.0 < p[2] < p[3]

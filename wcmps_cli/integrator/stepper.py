@@ -56,9 +56,9 @@ from ..physics.boundaries import extrapolate_ghost_pressure, face_noslip_velocit
 from ..physics.collision import apply_collision, collision_velocity
 from ..physics.continuity import (
     add_correction_compression,
+    carried_density,
     continuity_density,
     pressure_of_density,
-    start_density,
 )
 from ..physics.elasticity import (
     add_elastic_stress_acceleration,
@@ -555,18 +555,18 @@ def pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse_sti
             x, kind, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0,
             eos.c0, eos.beta, eos.clip, wk.still, reuse_still, wk.nd, wk.rho_ref, p, wk.kept,
         )  # fmt: skip
-    elif plan.continuity_density:  # material rows: n* = n^m + dt Dn/Dt (M9); wall rows: summation
-        start_density(
-            x, phase, p, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0,
-            eos.c0, wk.nd,
+    elif plan.continuity_density:  # material rows: n* = n^m + dt Dn/Dt (M9); wall rows: the summation, as below
+        density_and_pressure(
+            x, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0, eos.c0,
+            eos.beta, eos.clip, wk.nd, p, n_mat,
         )  # fmt: skip
+        carried_density(p, phase, n_mat, lat.n0, eos.rho0, eos.c0, wk.nd)
         continuity_density(
             x, v, wk.nd, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0,
             eos.diffusion, eos.c0, gx, gy, dt, eos.beta, wk.scratch,
         )  # fmt: skip
         copy_values(wk.scratch, wk.nd, n_mat)
-        pressure_of_density(wk.nd, phase, 0, n_mat, lat.n0, eos.rho0, eos.c0, eos.beta, False, eos.clip, p)
-        pressure_of_density(wk.nd, phase, n_mat, n_press, lat.n0, eos.rho0, eos.c0, eos.beta, True, eos.clip, p)
+        pressure_of_density(wk.nd, phase, n_mat, lat.n0, eos.rho0, eos.c0, eos.clip, p)
     else:
         density_and_pressure(
             x, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0, eos.c0,
@@ -640,7 +640,7 @@ def density_update_term(x, phase, n_mat, dt, prm, wk, p):
     """n^{m+1} = n* + the compression of the correction's displacement dt u' (model M9); p^{m+1} = Tait(n^{m+1})."""
     lat, eos = prm.lattice, prm.eos
     add_correction_compression(x, wk.acc, wk.nd, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, dt)
-    pressure_of_density(wk.nd, phase, 0, n_mat, lat.n0, eos.rho0, eos.c0, eos.beta, False, eos.clip, p)
+    pressure_of_density(wk.nd, phase, n_mat, lat.n0, eos.rho0, eos.c0, eos.clip, p)
 
 
 @njit(cache=True, inline="always")

@@ -53,20 +53,11 @@ def carried_number_density(p, rho_ref, c0, n0):
     return n0 * max(1.0 + p / b, 0.0) ** (1.0 / GAMMA)
 
 
-@njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def start_density(x, phase, p, nbr, nbr_count, n_mat, n_press, re, kernel, period, n0, rho0, c0, nd):
-    """nd: the carried n^m of the material rows (from their pressure) and the summation of the wall rows [-]."""
-    for i in prange(n_press):
-        if i < n_mat:
-            nd[i] = carried_number_density(p[i], rho0[phase[i]], c0, n0)
-            continue
-        s = 0.0
-        for k in range(nbr_count[i]):
-            j = nbr[i, k]
-            dx = pair_dx(x[j, 0], x[i, 0], period)
-            dy = x[j, 1] - x[i, 1]
-            s += weight_r2(dx * dx + dy * dy, re, kernel)
-        nd[i] = s
+@njit(cache=True, parallel=True)
+def carried_density(p, phase, n_mat, n0, rho0, c0, nd):
+    """nd_i = the number density n^m that the material row i carries in its pressure p_i [-]."""
+    for i in prange(n_mat):
+        nd[i] = carried_number_density(p[i], rho0[phase[i]], c0, n0)
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
@@ -117,11 +108,9 @@ def add_correction_compression(x, acc, nd, nbr, nbr_count, n_mat, re, kernel, pe
 
 
 @njit(cache=True, parallel=True)
-def pressure_of_density(nd, phase, n_first, n_last, n0, rho0, c0, beta, surface_rule, clip, p):
-    """p_i = Tait(nd_i/n0) for n_first <= i < n_last; with ``surface_rule`` p = 0 where nd < beta n0 [Pa]."""
-    for i in prange(n_first, n_last):
-        if surface_rule and nd[i] < beta * n0:
-            p[i] = 0.0
-            continue
+def pressure_of_density(nd, phase, n_mat, n0, rho0, c0, clip, p):
+    """p_i = Tait(nd_i/n0) of the material rows [Pa], negative values set to 0 with ``clip`` (no free-surface
+    rule: :func:`continuity_density` has applied it to the density)."""
+    for i in prange(n_mat):
         pi = tait_pressure(nd[i] / n0, rho0[phase[i]], c0, GAMMA)
         p[i] = max(pi, 0.0) if clip else pi

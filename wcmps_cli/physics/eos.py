@@ -17,7 +17,9 @@ def tait_pressure(ratio, rho_ref, c0, gamma):
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def density_and_pressure(x, phase, nbr, nbr_count, n_dest, re, kernel, period, n0, rho0, c0, beta, clip, nd, p):
+def density_and_pressure(
+    x, phase, nbr, nbr_count, n_dest, re, kernel, period, n0, rho0, c0, beta, clip, nd, p, n_first=0
+):
     """Number density n* at the predicted positions and the EOS pressure, fused in one pass.
 
     Parameters
@@ -25,9 +27,9 @@ def density_and_pressure(x, phase, nbr, nbr_count, n_dest, re, kernel, period, n
     rho0 : (n_phases,) reference density of each phase [kg/m^3]
     beta : free-surface threshold: p = 0 where n* < beta n0 [-]
     clip : if true, negative pressures are set to zero
-    nd, p : (n,) out, number density [-] and pressure [Pa] for i < n_dest
+    nd, p : (n,) out, number density [-] and pressure [Pa] for n_first <= i < n_dest
     """
-    for i in prange(n_dest):
+    for i in prange(n_first, n_dest):
         s = 0.0
         for k in range(nbr_count[i]):
             j = nbr[i, k]
