@@ -116,6 +116,11 @@ def test_continuity_density_is_refused_in_a_scene_of_two_densities():
         load_case(TWO_LAYER, ["numerics.density=continuity"])
 
 
+def test_the_hydrostatic_surface_pressure_needs_the_summation_density():
+    with pytest.raises(CaseError, match=r"numerics(.|\n)*free_surface_pressure: hydrostatic needs density: summation"):
+        load_case(WATER, ["numerics.free_surface_pressure=hydrostatic", "numerics.density=continuity"])
+
+
 def test_shifting_ratios_must_be_ordered():
     with pytest.raises(CaseError, match=r"numerics.particle_shifting(.|\n)*isolated_ratio"):
         load_case(WATER, ["numerics.particle_shifting.isolated_ratio=0.99"])

@@ -18,7 +18,7 @@ from wcmps_cli.integrator import stepper
 from wcmps_cli.integrator.plan import build_plan
 from wcmps_cli.neighbours.cell_list import brute_force_neighbours
 from wcmps_cli.operators.weights import lattice_constants
-from wcmps_cli.physics.eos import density_and_pressure
+from wcmps_cli.physics.eos import density_and_pressure, hydrostatic_surface_pressure
 from wcmps_cli.physics.pressure import pressure_acceleration
 from wcmps_cli.physics.viscosity import viscous_acceleration_uniform
 
@@ -74,6 +74,36 @@ def test_number_density_interior_equals_n0(lattice):
     np.testing.assert_allclose(nd[interior], n0, rtol=1e-12)
     assert np.all(nd[~interior] <= n0 + 1e-12)
     np.testing.assert_allclose(p[interior], 0.0, atol=1e-6)  # n = n0: no compression, no pressure
+
+
+def test_the_hydrostatic_surface_pressure_puts_p_0_half_a_spacing_above_the_top_row(lattice):
+    """Model M10 on a resting column: every free-surface particle away from the side edges gets rho g (H - y), H the
+    lattice's top + dl/2, the second row included where the threshold flags it (re = 3.1 and 4 dl), where the
+    p = 0 rule gives 0; with gravity along the surface the layer weighs nothing; interior rows are not written; a
+    particle with no neighbour (a drop) keeps p = 0."""
+    x, interior, nbr, cnt, re, kernel, n0, lam = lattice
+    n = len(x)
+    nd, p = np.zeros(n), np.zeros(n)
+    kind, phase, rho0 = np.zeros(n, np.int8), np.zeros(n, np.int8), np.array([1000.0])
+    density_and_pressure(x, phase, nbr, cnt, n, re, kernel, 0.0, n0, rho0, 10.0, 0.97, True, nd, p)
+    surface = nd < 0.97 * n0
+    top = x[:, 1].max() + DL / 2
+    exact = 1000.0 * 9.81 * (top - x[:, 1])
+    upper = surface & (x[:, 1] > top - 0.5 * (top - x[:, 1].min())) & (np.abs(x[:, 0] - 0.15) < 0.15 - re - DL)
+    assert upper.sum() >= 20  # the top row, and the second where the threshold flags it
+    for gx, gy, expected in ((0.0, -9.81, exact), (9.81, 0.0, 0.0 * exact)):
+        p = np.where(surface, -1.0, exact)
+        hydrostatic_surface_pressure(x, kind, phase, nbr, cnt, n, re, kernel, 0.0, n0, 0.97, DL, rho0, gx, gy, nd, p)
+        np.testing.assert_allclose(p[upper], expected[upper], rtol=1e-9, atol=1e-9)
+        np.testing.assert_array_equal(p[~surface], exact[~surface])
+
+    drop = np.array([[0.0, 0.0]])
+    p1 = np.full(1, -1.0)
+    hydrostatic_surface_pressure(
+        drop, kind[:1], phase[:1], np.zeros((1, 4), np.int32), np.zeros(1, np.int32), 1, re, kernel, 0.0, n0, 0.97,
+        DL, rho0, 0.0, -9.81, np.zeros(1), p1,
+    )  # fmt: skip
+    assert p1[0] == -1.0  # not written: no neighbour gives no normal (the EOS pass has set its p = 0)
 
 
 @pytest.mark.parametrize("form", [int(PressureGradient.PLAIN), int(PressureGradient.MIN)], ids=["plain", "min"])

@@ -223,6 +223,7 @@ def test_as_codes_spells_every_field():
         "smooth_interface": False,  # one phase
         "shifting": False,  # off by default, and only for Newtonian fluids
         "continuity_density": False,
+        "surface_pressure": False,
     }
     assert set(codes) == set(StepPlan._fields)
 

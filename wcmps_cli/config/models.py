@@ -486,6 +486,12 @@ class Numerics(Strict):
     cfl: float = Field(0.2, gt=0.0, le=1.0, description="C in dt <= C dl/(c0 + |u|max) [-]")
     viscous_cfl: float = Field(0.125, gt=0.0, le=1.0, description="C_v in dt <= C_v dl^2/nu_max [-]")
     free_surface_beta: float = Field(0.97, gt=0.5, lt=1.0, description="free surface where n* < beta n0 [-]")
+    free_surface_pressure: Literal["zero", "hydrostatic"] = Field(
+        "zero",
+        description="pressure of the free-surface particles (n* < beta n0): zero = p = 0 at their centres (the "
+        "paper); hydrostatic = p = 0 on the surface itself, dl/2 beyond the outermost particles, and the weight "
+        "of the layer above each surface particle, rho g.nu h (docs/numerics.md, model M10)",
+    )
     effective_pressure_smoothing: Literal["kernel", "hydrostatic"] = Field(
         "kernel",
         description="the dynamic p' (Eq. 20): kernel = sum_j p_j W_ij / sum_j W_ij over every neighbour (the paper); "
@@ -580,6 +586,15 @@ class Numerics(Strict):
     def implicit_form_ok(self) -> bool:
         """The viscous operator is symmetric, as the implicit step needs: direct form, harmonic or arithmetic mu_ij."""
         return self.stress_divergence == "direct" and self.viscosity_mean != "own"
+
+    @model_validator(mode="after")
+    def _surface_pressure_needs_the_summation(self):
+        if self.free_surface_pressure == "hydrostatic" and self.density != "summation":
+            raise ValueError(
+                "free_surface_pressure: hydrostatic needs density: summation (the continuity density keeps no "
+                "free-surface rows to extrapolate)"
+            )
+        return self
 
     @model_validator(mode="after")
     def _implicit_form(self):

@@ -62,6 +62,7 @@ class StepPlan(NamedTuple):
     smooth_interface: bool = False  # pressure and collisions across phases along the interface normal only
     shifting: bool = False  # Fickian particle shifting of the Newtonian fluids (model M8)
     continuity_density: bool = False  # the material rows' number density carried by its rate, with diffusion (M9)
+    surface_pressure: bool = False  # free-surface particles carry the weight of the layer above them (M10)
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -101,6 +102,7 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         and (num.phase_interface == "smooth" or (num.phase_interface == "auto" and bool(_eroding(mats)))),
         shifting=num.particle_shifting.enabled and any(m.rheology.model == "newtonian" for m in mats),
         continuity_density=num.density == "continuity",
+        surface_pressure=num.free_surface_pressure == "hydrostatic",
     )
 
 
@@ -258,6 +260,8 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
     density = "n* and Tait pressure" + (" with smoothed reference density <rho>" if plan.multiphase else "")
     if plan.continuity_density:
         density = "n* = n + dt Dn/Dt with density diffusion (wall rows: summation), Tait pressure"
+    if plan.surface_pressure:
+        density += "; free-surface rows: the weight of the layer dl/2 above them (M10)"
     steps.append(("density and EOS", density))
     steps.append(("ghost pressure", "wall pressure continued hydrostatically"))
     if plan.artificial_viscosity == ArtificialViscosity.BULK:

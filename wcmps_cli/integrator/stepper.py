@@ -67,7 +67,7 @@ from ..physics.elasticity import (
     update_elastic_stress,
     viscous_and_elastic_acceleration,
 )
-from ..physics.eos import density_and_pressure
+from ..physics.eos import density_and_pressure, hydrostatic_surface_pressure
 from ..physics.multiphase import (
     bed_surface_water_pressure,
     buoyant_overburden,
@@ -571,6 +571,11 @@ def pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse_sti
         density_and_pressure(
             x, phase, wk.nbr, wk.nbr_count, n_press, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.rho0, eos.c0,
             eos.beta, eos.clip, wk.nd, p,
+        )  # fmt: skip
+    if plan.surface_pressure:  # the free-surface rows, before the ghosts continue the wall rows
+        hydrostatic_surface_pressure(
+            x, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.beta,
+            lat.dl, eos.rho0, gx, gy, wk.nd, p,
         )  # fmt: skip
     extrapolate_ghost_pressure(p, x, wk.mirror, n_press, wk.rho_ref, plan.multiphase, eos.rho0[0], gx, gy)
     if plan.erosion:

@@ -1,9 +1,13 @@
-"""Equation of state (model section 3, Eq. 13): Tait with gamma = 7 and the free-surface rule."""
+"""Equation of state (model section 3, Eq. 13): Tait with gamma = 7, the free-surface rule and the hydrostatic
+surface pressure (model M10)."""
 
 from __future__ import annotations
 
+import math
+
 from numba import njit, prange
 
+from ..codes import N_MATERIAL_KINDS
 from ..neighbours.periodic import pair_dx
 from ..operators.weights import PAIR_MATH, weight_r2
 
@@ -42,3 +46,51 @@ def density_and_pressure(
         else:
             pi = tait_pressure(s / n0, rho0[phase[i]], c0, GAMMA)
             p[i] = max(pi, 0.0) if clip else pi
+
+
+@njit(cache=True, parallel=True, fastmath=PAIR_MATH)
+def hydrostatic_surface_pressure(
+    x, kind, phase, nbr, nbr_count, n_mat, re, kernel, period, n0, beta, dl, rho0, gx, gy, nd, p
+):
+    """p = 0 on the free surface itself, not at the surface particles' centres (model M10).
+
+    The particles stand for the fluid within dl/2 of their centres, so the surface lies dl/2 beyond the outermost
+    ones.  A free-surface particle i (n*_i < beta n0) has the inward normal nu_i = sum_j r_ij W_ij / |...| (all
+    neighbours: the direction its kernel is filled in); each material neighbour j lies at depth d_j = r_ij . nu_i,
+    and the surface is h_i = dl/2 + max(0, max_j -d_j) above i (dl/2 beyond the highest of them).  Its pressure is
+    the weight of that layer,
+
+        p_i = rho0_i h_i max(0, g . nu_i)    [Pa],
+
+    so a column at rest has rho g (H - y) with H the fluid's top (the p = 0 rule puts the surface dl/2 low: rho g
+    dl/2 less on every row), and a second-row particle that the threshold flags now and then keeps its
+    hydrostatic value instead of dropping to 0.  The layer's own acceleration is left out (a surface falling
+    freely gets rho g h too): the error is O(rho |a| dl), the order of the p = 0 rule's, where that rule is
+    wrong by O(rho g dl) at rest.  A surface particle with no neighbour keeps p = 0.
+
+    kind, phase : (n,);  rho0 : (n_phases,) [kg/m^3];  gx, gy : gravity [m/s^2];  nd : (n,) n* [-];
+    p : (n,) pressure [Pa], written for the surface rows i < n_mat.
+    """
+    for i in prange(n_mat):
+        if nd[i] >= beta * n0:
+            continue
+        nx = 0.0
+        ny = 0.0
+        for k in range(nbr_count[i]):
+            j = nbr[i, k]
+            dx = pair_dx(x[j, 0], x[i, 0], period)
+            dy = x[j, 1] - x[i, 1]
+            w = weight_r2(dx * dx + dy * dy, re, kernel)
+            nx += w * dx
+            ny += w * dy
+        norm = math.sqrt(nx * nx + ny * ny)
+        if norm == 0.0:
+            continue
+        nx /= norm
+        ny /= norm
+        rise = 0.0  # the height of the highest material neighbour above i, along -nu
+        for k in range(nbr_count[i]):
+            j = nbr[i, k]
+            if kind[j] < N_MATERIAL_KINDS:
+                rise = max(rise, -(pair_dx(x[j, 0], x[i, 0], period) * nx + (x[j, 1] - x[i, 1]) * ny))
+        p[i] = rho0[phase[i]] * (0.5 * dl + rise) * max(gx * nx + gy * ny, 0.0)
