@@ -375,8 +375,10 @@ class Simulation:
         only on the state, so a run continued from a checkpoint reorders at the same steps and stays exact.
         """
         g = self.prm.grid
-        s = self.state
-        self.replace_state(s.take(material_cell_order(s.x, s.n_material, s.kind, g.lo0, g.lo1, g.cell, g.nx, g.ny)))
+        s, wk = self.state, self.wk
+        order = material_cell_order(s.x, s.n_material, s.kind, g.lo0, g.lo1, g.cell, g.nx, g.ny)
+        self.replace_state(s.take(order))
+        workspace.carry_outputs(wk, self.wk, order)  # frames and probes at this step read the step's values
 
     def replace_state(self, state: ParticleState) -> None:
         """Continue from ``state``: the same particles in another storage order (kinds sorted), new buffers."""

@@ -179,6 +179,21 @@ def allocate(
     )
 
 
+# The per-particle results of the last step that frames and probes read (io/vtu.py, the probes' ``fields``).
+OUTPUT_FIELDS = ("nd", "rho_ref", "p_eff", "gdot", "mu_eff", "tau_y", "held")
+
+
+def carry_outputs(old: Workspace, new: Workspace, order: np.ndarray) -> None:
+    """Copy the last step's :data:`OUTPUT_FIELDS` into ``new``, a workspace allocated for the particles of ``old``
+    taken in ``order`` (a permutation of them), so that a frame or a probe sampled after the reordering reads the
+    step's values, not the zeros of a fresh buffer.  The step itself never reads them before it writes them (a
+    restart starts from a fresh workspace and stays exact)."""
+    for name in OUTPUT_FIELDS:
+        src, dst = getattr(old, name), getattr(new, name)
+        if src.shape[0] == order.size and dst.shape[0] == order.size:
+            dst[:] = src[order]
+
+
 def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None) -> int:
     """Upper bound of the memory one particle takes: its state and its share of :func:`allocate` [bytes].
 

@@ -17,6 +17,7 @@ import h5py
 import numpy as np
 import pytest
 
+from wcmps_cli.config import load_case
 from wcmps_cli.io import checkpoint as checkpoint_module
 from wcmps_cli.io.checkpoint import (
     Checkpoint,
@@ -30,7 +31,7 @@ from wcmps_cli.io.vtu import read_pvd
 from wcmps_cli.runner import Run
 from wcmps_cli.simulation import Simulation
 
-from ..helpers import ROOT, cli_env, coarse_case, run_cli
+from ..helpers import COLLAPSE, ROOT, cli_env, coarse_case, run_cli
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -112,6 +113,22 @@ def test_a_reordered_run_restarts_exactly_and_differs_from_the_plain_one_by_roun
     assert np.array_equal(a.pid[ia], b.pid[ib])
     # another summation order: round-off (~1e-16 dl a step) grown over the run's few hundred steps, far below dl
     assert np.max(np.abs(a.x[ia] - b.x[ib])) < 1e-6 * case.numerics.dl
+
+
+def test_a_frame_taken_where_the_run_reorders_reads_the_step_values():
+    """The reordering at a step builds a new workspace; the last step's per-particle results that frames and
+    probes read (p', shear rate, yield stress, viscosity, number density) go with their particles, so a sample at
+    that step reads them, not zeros (the two-layer probe once read a bed without strength there: 100 % at yield)."""
+    case = load_case(COLLAPSE, ["numerics.dl=0.01", "numerics.max_steps=10", "numerics.reorder_interval=10"])
+    plain = load_case(COLLAPSE, ["numerics.dl=0.01", "numerics.max_steps=10", "numerics.reorder_interval=0"])
+    a, b = Simulation(case), Simulation(plain)
+    a.run()
+    b.run()
+    assert not np.all(np.diff(a.state.pid) > 0)  # it did reorder, after its last step
+    ia, ib = np.argsort(a.state.pid), np.argsort(b.state.pid)
+    for name in ("p_eff", "gdot", "tau_y", "mu_eff", "nd"):
+        va, vb = getattr(a.wk, name)[ia], getattr(b.wk, name)[ib]
+        assert np.any(vb != 0.0) and np.array_equal(va, vb), name
 
 
 def test_snapshot_continues_bit_identically_in_memory():
