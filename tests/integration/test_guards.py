@@ -57,7 +57,9 @@ def test_diverging_run_stops_with_diagnosis(tmp_path, water_run_args):
     assert all(not name.startswith("failed") for _, name in read_pvd(out / "frames" / "frames.pvd"))
     # ... and the last checkpoint is the last good one, not the failed state.
     last = read_checkpoint(list_checkpoints(out / "checkpoints")[-1])
-    assert last.step < summary["steps"] and last.t == pytest.approx(0.02)
+    # (checkpoints every 0.01 s: the last one written lies within one interval before the failed step)
+    t_failed = summary["simulated_time"]
+    assert last.step < summary["steps"] and t_failed - 0.01 - 1e-9 <= last.t < t_failed and last.t >= 0.01 - 1e-9
     assert summary["checkpoint"].endswith(f"checkpoint_{last.step:09d}.h5")
 
 

@@ -18,6 +18,7 @@ from wcmps_cli.integrator import stepper
 from wcmps_cli.integrator.plan import build_plan
 from wcmps_cli.neighbours.cell_list import brute_force_neighbours
 from wcmps_cli.operators.weights import lattice_constants
+from wcmps_cli.physics.boundaries import wall_pressure_from_material
 from wcmps_cli.physics.eos import density_and_pressure, hydrostatic_surface_pressure
 from wcmps_cli.physics.pressure import pressure_acceleration
 from wcmps_cli.physics.viscosity import viscous_acceleration_uniform
@@ -104,6 +105,31 @@ def test_the_hydrostatic_surface_pressure_puts_p_0_half_a_spacing_above_the_top_
         DL, rho0, 0.0, -9.81, np.zeros(1), p1,
     )  # fmt: skip
     assert p1[0] == -1.0  # not written: no neighbour gives no normal (the EOS pass has set its p = 0)
+
+
+def test_the_wall_pressure_from_the_material_continues_its_hydrostatic_profile(lattice):
+    """Model M11: wall rows below a column at rest, rho g (H - y), get rho g (H - y) at their own height whatever
+    their kernel holds (the material's linear profile carried along the hydrostatic gradient, averaged); a wall row
+    with no material neighbour gets 0; the material rows are not written."""
+    x, interior, nbr, cnt, re, kernel, n0, lam = lattice
+    n = len(x)
+    wall = x[:, 1] < 0.05  # the lowest rows play the wall: stored after the material, as the scene stores them
+    order = np.argsort(wall, kind="stable")
+    x = x[order]
+    kind = np.where(wall[order], int(Kind.WALL), int(Kind.FLUID)).astype(np.int8)
+    nb, cn = neighbour_rows(x, n, re)
+    n_mat = int((kind == Kind.FLUID).sum())
+    exact = 1000.0 * 9.81 * (0.3 - x[:, 1])
+    p = np.where(kind == Kind.FLUID, exact, -1.0)
+    phase, rho0 = np.zeros(n, np.int8), np.array([1000.0])
+    wall_pressure_from_material(p, x, kind, phase, nb, cn, n_mat, n, re, kernel, 0.0, rho0, 0.0, -9.81)
+    reach = x[kind == Kind.FLUID, 1].min() - re + 1e-9  # a wall row above this has a material neighbour
+    near = (kind == Kind.WALL) & (x[:, 1] > reach)
+    far = (kind == Kind.WALL) & (x[:, 1] <= reach)
+    assert near.sum() > 0 and far.sum() > 0
+    np.testing.assert_allclose(p[near], exact[near], rtol=1e-12)
+    assert np.all(p[far] == 0.0)
+    np.testing.assert_array_equal(p[:n_mat], exact[:n_mat])
 
 
 @pytest.mark.parametrize("form", [int(PressureGradient.PLAIN), int(PressureGradient.MIN)], ids=["plain", "min"])

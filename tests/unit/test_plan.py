@@ -224,6 +224,7 @@ def test_as_codes_spells_every_field():
         "shifting": False,  # off by default, and only for Newtonian fluids
         "continuity_density": False,
         "surface_pressure": False,
+        "wall_pressure_from_material": True,  # the default (M11)
     }
     assert set(codes) == set(StepPlan._fields)
 

@@ -486,6 +486,12 @@ class Numerics(Strict):
     cfl: float = Field(0.2, gt=0.0, le=1.0, description="C in dt <= C dl/(c0 + |u|max) [-]")
     viscous_cfl: float = Field(0.125, gt=0.0, le=1.0, description="C_v in dt <= C_v dl^2/nu_max [-]")
     free_surface_beta: float = Field(0.97, gt=0.5, lt=1.0, description="free surface where n* < beta n0 [-]")
+    wall_pressure: Literal["eos", "material"] = Field(
+        "material",
+        description="pressure of the wall and gate rows: material (default) = the kernel mean of the material's "
+        "pressure next to them, each carried to the wall particle along the hydrostatic gradient (Adami, Hu & "
+        "Adams 2012; docs/numerics.md, model M11); eos = from their own number density (Eq. 13, the paper)",
+    )
     free_surface_pressure: Literal["zero", "hydrostatic"] = Field(
         "zero",
         description="pressure of the free-surface particles (n* < beta n0): zero = p = 0 at their centres (the "

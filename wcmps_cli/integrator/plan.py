@@ -63,6 +63,7 @@ class StepPlan(NamedTuple):
     shifting: bool = False  # Fickian particle shifting of the Newtonian fluids (model M8)
     continuity_density: bool = False  # the material rows' number density carried by its rate, with diffusion (M9)
     surface_pressure: bool = False  # free-surface particles carry the weight of the layer above them (M10)
+    wall_pressure_from_material: bool = False  # wall rows' pressure from the material next to them (M11)
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -103,6 +104,7 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         shifting=num.particle_shifting.enabled and any(m.rheology.model == "newtonian" for m in mats),
         continuity_density=num.density == "continuity",
         surface_pressure=num.free_surface_pressure == "hydrostatic",
+        wall_pressure_from_material=num.wall_pressure == "material",
     )
 
 
@@ -263,6 +265,8 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
     if plan.surface_pressure:
         density += "; free-surface rows: the weight of the layer dl/2 above them (M10)"
     steps.append(("density and EOS", density))
+    if plan.wall_pressure_from_material:
+        steps.append(("wall pressure", "kernel mean of the material's pressure, carried hydrostatically (M11)"))
     steps.append(("ghost pressure", "wall pressure continued hydrostatically"))
     if plan.artificial_viscosity == ArtificialViscosity.BULK:
         steps.append(

@@ -52,7 +52,13 @@ from ..physics.bed_mobility import (
     keep_ghost_flags,
     still_rows,
 )
-from ..physics.boundaries import extrapolate_ghost_pressure, face_noslip_velocity, move_gate, set_gate_velocity
+from ..physics.boundaries import (
+    extrapolate_ghost_pressure,
+    face_noslip_velocity,
+    move_gate,
+    set_gate_velocity,
+    wall_pressure_from_material,
+)
 from ..physics.collision import apply_collision, collision_velocity
 from ..physics.continuity import (
     add_correction_compression,
@@ -577,6 +583,13 @@ def pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse_sti
             x, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.beta,
             lat.dl, eos.rho0, gx, gy, wk.nd, p,
         )  # fmt: skip
+    if plan.wall_pressure_from_material:
+        wall_pressure_from_material(
+            p, x, kind, phase, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, eos.rho0,
+            gx, gy,
+        )  # fmt: skip
+        if plan.erosion:  # recomputed every step from the material's pressure: never a kept row
+            wk.kept[n_mat:n_press] = 0
     extrapolate_ghost_pressure(p, x, wk.mirror, n_press, wk.rho_ref, plan.multiphase, eos.rho0[0], gx, gy)
     if plan.erosion:
         keep_ghost_flags(wk.kept, wk.mirror, n_press, steady)

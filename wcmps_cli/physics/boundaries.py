@@ -81,6 +81,34 @@ def extrapolate_ghost_pressure(p, x, mirror, first_ghost, rho_ref, smoothed, rho
         p[g] = max(0.0, p[w] + dp)
 
 
+@njit(cache=True, parallel=True, fastmath=PAIR_MATH)
+def wall_pressure_from_material(p, x, kind, phase, nbr, nbr_count, n_mat, n_press, re, kernel, period, rho0, gx, gy):
+    """The wall and gate rows' pressure continued from the material next to them (model M11; after Adami, Hu &
+    Adams 2012), instead of their own number density's EOS pressure:
+
+        p_w = sum_f [p_f + rho0_f g . (r_w - r_f)] W_wf / sum_f W_wf    [Pa],   f the material neighbours of w,
+
+    the kernel mean of the material's pressure, each carried to the wall particle along the hydrostatic gradient,
+    clipped at 0.  A row with no material neighbour gets 0.  At rest the wall row then has the pressure of the
+    fluid's own linear profile, where its EOS pressure comes from a compression its lattice cannot have.  The
+    material rows i < n_mat must hold this step's pressure; rows [n_mat, n_press) are written.
+    kind, phase : (n,);  rho0 : (n_phases,) [kg/m^3];  gx, gy : gravity [m/s^2].
+    """
+    for w in prange(n_mat, n_press):
+        sw = 0.0
+        sp = 0.0
+        for k in range(nbr_count[w]):
+            j = nbr[w, k]
+            if kind[j] >= N_MATERIAL_KINDS:
+                continue
+            dx = pair_dx(x[w, 0], x[j, 0], period)
+            dy = x[w, 1] - x[j, 1]
+            wt = weight_r2(dx * dx + dy * dy, re, kernel)
+            sw += wt
+            sp += wt * (p[j] + rho0[phase[j]] * (gx * dx + gy * dy))
+        p[w] = max(sp / sw, 0.0) if sw > 0.0 else 0.0
+
+
 @njit(cache=True, inline="always")
 def _inside_distance(px, py, face, lo0, lo1, hi0, hi1):
     """Distance of (px, py) from a wall face, positive on the material side [m]."""
