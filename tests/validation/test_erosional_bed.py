@@ -45,8 +45,16 @@ def test_a_bed_that_cannot_yield_lets_the_wave_run_as_on_a_wall_floor():
 def test_a_bed_held_everywhere_carries_the_wave_like_a_wall_floor():
     """The erosion model's held grains (E4) with a critical Shields number no flow reaches: the bed is rigid, and
     the front must run as over the wall floor at its top, within the 10 % of the test above (dl = 12.5 mm, 0.3 s;
-    at dl = 1 cm to 1 s measured 0.618 of Ritter against the wall floor's 0.605)."""
-    runs = {r.variant: r.case for r in study_runs(load_study(BED_STIFFNESS), BED_STIFFNESS, COARSE_SHORT)}
+    at dl = 1 cm to 1 s measured 0.618 of Ritter against the wall floor's 0.605).
+
+    The wall floor keeps the paper's wall pressure (its rows' own EOS pressure), as the held grains keep theirs
+    (they are material rows, M11 does not touch them): with the default M11 wall pressure the floor's front at
+    this dl is 0.277 m against 0.300 m (session 12), and the held bed's 0.314 m is 13.5 % past it, a difference
+    of the two floors' pressure models, not of the held grains."""
+    runs = {
+        r.variant: r.case
+        for r in study_runs(load_study(BED_STIFFNESS), BED_STIFFNESS, (*COARSE_SHORT, "numerics.wall_pressure=eos"))
+    }
     wall = Run(runs["wall_floor"])
     wall.run()
     held = Run(
