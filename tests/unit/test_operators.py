@@ -122,7 +122,8 @@ def test_the_wall_pressure_from_the_material_continues_its_hydrostatic_profile(l
     exact = 1000.0 * 9.81 * (0.3 - x[:, 1])
     p = np.where(kind == Kind.FLUID, exact, -1.0)
     phase, rho0 = np.zeros(n, np.int8), np.array([1000.0])
-    wall_pressure_from_material(p, x, kind, phase, nb, cn, n_mat, n, re, kernel, 0.0, rho0, 0.0, -9.81)
+    no_kept = np.zeros(0, np.int8)
+    wall_pressure_from_material(p, x, kind, phase, nb, cn, n_mat, n, re, kernel, 0.0, rho0, 0.0, -9.81, no_kept)
     reach = x[kind == Kind.FLUID, 1].min() - re + 1e-9  # a wall row above this has a material neighbour
     near = (kind == Kind.WALL) & (x[:, 1] > reach)
     far = (kind == Kind.WALL) & (x[:, 1] <= reach)
@@ -130,6 +131,18 @@ def test_the_wall_pressure_from_the_material_continues_its_hydrostatic_profile(l
     np.testing.assert_allclose(p[near], exact[near], rtol=1e-12)
     assert np.all(p[far] == 0.0)
     np.testing.assert_array_equal(p[:n_mat], exact[:n_mat])
+
+    # with erosion's kept flags: a kept wall row among kept material keeps its value; one next to a changed
+    # material row is computed again and marked not kept
+    kept = np.ones(n, np.int8)
+    changed = int(np.flatnonzero((kind == Kind.FLUID) & (x[:, 0] < 0.05))[0])
+    kept[changed] = 0
+    q = np.where(kind == Kind.FLUID, exact, -1.0)
+    wall_pressure_from_material(q, x, kind, phase, nb, cn, n_mat, n, re, kernel, 0.0, rho0, 0.0, -9.81, kept)
+    touched = np.array([w >= n_mat and changed in nb[w, : cn[w]] for w in range(n)])
+    assert touched.any() and np.all(kept[touched] == 0) and np.all(kept[(kind == Kind.WALL) & ~touched] == 1)
+    np.testing.assert_allclose(q[touched], p[touched], rtol=1e-12)
+    assert np.all(q[(kind == Kind.WALL) & ~touched] == -1.0)
 
 
 @pytest.mark.parametrize("form", [int(PressureGradient.PLAIN), int(PressureGradient.MIN)], ids=["plain", "min"])

@@ -586,10 +586,8 @@ def pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse_sti
     if plan.wall_pressure_from_material:
         wall_pressure_from_material(
             p, x, kind, phase, wk.nbr, wk.nbr_count, n_mat, n_press, lat.re, lat.kernel, prm.grid.period, eos.rho0,
-            gx, gy,
+            gx, gy, wk.kept,
         )  # fmt: skip
-        if plan.erosion:  # recomputed every step from the material's pressure: never a kept row
-            wk.kept[n_mat:n_press] = 0
     extrapolate_ghost_pressure(p, x, wk.mirror, n_press, wk.rho_ref, plan.multiphase, eos.rho0[0], gx, gy)
     if plan.erosion:
         keep_ghost_flags(wk.kept, wk.mirror, n_press, steady)

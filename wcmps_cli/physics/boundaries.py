@@ -82,7 +82,9 @@ def extrapolate_ghost_pressure(p, x, mirror, first_ghost, rho_ref, smoothed, rho
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def wall_pressure_from_material(p, x, kind, phase, nbr, nbr_count, n_mat, n_press, re, kernel, period, rho0, gx, gy):
+def wall_pressure_from_material(
+    p, x, kind, phase, nbr, nbr_count, n_mat, n_press, re, kernel, period, rho0, gx, gy, kept
+):
     """The wall and gate rows' pressure continued from the material next to them (model M11; after Adami, Hu &
     Adams 2012), instead of their own number density's EOS pressure:
 
@@ -93,8 +95,22 @@ def wall_pressure_from_material(p, x, kind, phase, nbr, nbr_count, n_mat, n_pres
     fluid's own linear profile, where its EOS pressure comes from a compression its lattice cannot have.  The
     material rows i < n_mat must hold this step's pressure; rows [n_mat, n_press) are written.
     kind, phase : (n,);  rho0 : (n_phases,) [kg/m^3];  gx, gy : gravity [m/s^2].
+    kept : (n,) int8, in/out, or empty (no erosion): the rows whose pressure the density pass kept
+    (:func:`~wcmps_cli.physics.bed_mobility.still_rows`); a wall row it kept whose material neighbours all kept
+    theirs keeps this pass's value of the last step too, every other wall row is computed and marked not kept.
     """
+    track = kept.shape[0] > 0
     for w in prange(n_mat, n_press):
+        if track and kept[w] != 0:
+            quiet = True
+            for k in range(nbr_count[w]):
+                j = nbr[w, k]
+                if kind[j] < N_MATERIAL_KINDS and kept[j] == 0:
+                    quiet = False
+                    break
+            if quiet:
+                continue
+            kept[w] = 0
         sw = 0.0
         sp = 0.0
         for k in range(nbr_count[w]):
