@@ -16,14 +16,14 @@ set: ["materials.pvc_bed.rheology={model: mu_i, mu_s: 0.5095, mu_2: 0.7705, i0: 
        grain_density: 1540.0, effective_pressure: static, pore_pressure: water_above, elasticity: {}}"]
 variants:
   - name: mu_i_theta_0.05
-    set: ["gravity=[0.018541, -9.809982]", "geometry.blocks.1.velocity=[0.294, 0.0]"]
+    set: ["gravity=[0.004635, -9.809999]", "geometry.blocks.1.velocity=[0.397, 0.0]"]
   - name: mu_i_theta_0.1
-    set: ["gravity=[0.037082, -9.80993]", "geometry.blocks.1.velocity=[0.416, 0.0]"]
+    set: ["gravity=[0.009270, -9.809996]", "geometry.blocks.1.velocity=[0.561, 0.0]"]
   - name: mu_i_theta_0.2
-    set: ["gravity=[0.074164, -9.80972]", "geometry.blocks.1.velocity=[0.588, 0.0]"]
+    set: ["gravity=[0.018541, -9.809982]", "geometry.blocks.1.velocity=[0.794, 0.0]"]
   - name: mu_i_theta_0.3
-    set: ["gravity=[0.111245, -9.809369]", "geometry.blocks.1.velocity=[0.720, 0.0]"]
+    set: ["gravity=[0.027811, -9.809961]", "geometry.blocks.1.velocity=[0.972, 0.0]"]
   - name: mu_i_theta_0.5
-    set: ["gravity=[0.185409, -9.808248]", "geometry.blocks.1.velocity=[0.930, 0.0]"]
+    set: ["gravity=[0.046352, -9.80989]", "geometry.blocks.1.velocity=[1.255, 0.0]"]
 columns: [shields_number, phi, phi_mpm, phi_wong_parker, phi_ratio_mpm, phi_ratio_wong_parker, sheet_thickness_over_d,
-          q_w, depth_averaged_velocity, q_s_change, q_w_change]
+          q_w, depth_averaged_velocity, froude_number, q_s_change, q_w_change]

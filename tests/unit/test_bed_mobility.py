@@ -260,7 +260,7 @@ def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
         )  # fmt: skip
         pressure_acceleration_multiphase(
             p, x, kind, phase, nbr, cnt, n, re, cubic, 0.0, n0, 2, rho0, int(PressureGradient.MIN), held, skip,
-            NO_NORMAL, False, grad,
+            NO_NORMAL, False, False, grad,
         )  # fmt: skip
         if not skip:
             full_visc, full_grad = visc, grad

@@ -97,9 +97,28 @@ def test_pair_density_form_reduces_to_single_phase_form():
     for form in FORMS:
         a = np.zeros((len(x), 2))
         b = np.zeros((len(x), 2))
-        pressure_acceleration(p, x, same, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, form, a)
+        pressure_acceleration(p, x, same, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, form, False, a)
         mp.pressure_acceleration_multiphase(
-            p, x, kind, same, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, form, NO_HELD, False, NO_NORMAL, False, b
+            p,
+            x,
+            kind,
+            same,
+            nbr,
+            cnt,
+            len(x),
+            re,
+            CUBIC,
+            0.0,
+            n0,
+            2,
+            rho0,
+            form,
+            NO_HELD,
+            False,
+            NO_NORMAL,
+            False,
+            False,
+            b,
         )
         np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-9)
 
@@ -113,7 +132,7 @@ def _interface_forms(x, kind, phase, p, nbr, cnt, re, n0, rho0):
         a = np.zeros((len(x), 2))
         mp.pressure_acceleration_multiphase(
             p, x, kind, phase, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, int(PressureGradient.MIN), NO_HELD, False,
-            normal, smooth, a,
+            normal, smooth, False, a,
         )  # fmt: skip
         out.append(a)
     return out[0], out[1], normal
@@ -163,9 +182,9 @@ def test_pair_density_form_balances_gravity_at_the_interface_better_than_own_den
         own = np.zeros((len(x), 2))
         mp.pressure_acceleration_multiphase(
             p, x, kind, phase, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, form, NO_HELD, False, NO_NORMAL, False,
-            pair,
+            False, pair,
         )  # fmt: skip
-        pressure_acceleration(p, x, phase, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, form, own)
+        pressure_acceleration(p, x, phase, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, form, False, own)
         # away from the interface both are the exact MPS gradient of a linear field: a_y = g
         np.testing.assert_allclose(pair[far, 1], g, rtol=1e-10)
         np.testing.assert_allclose(own[far, 1], g, rtol=1e-10)

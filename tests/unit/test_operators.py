@@ -153,8 +153,34 @@ def test_pressure_gradient_of_linear_field_is_exact(lattice, form):
     n = len(x)
     p = 3.0 * x[:, 0] - 2.0 * x[:, 1] + 0.5
     out = np.zeros((n, 2))
-    pressure_acceleration(p, x, np.zeros(n, np.int8), nbr, cnt, n, re, kernel, 0.0, n0, 2, np.array([1.0]), form, out)
+    pressure_acceleration(
+        p, x, np.zeros(n, np.int8), nbr, cnt, n, re, kernel, 0.0, n0, 2, np.array([1.0]), form, False, out
+    )
     np.testing.assert_allclose(out[interior], [[-3.0, 2.0]] * int(interior.sum()), atol=1e-9)
+
+
+def test_the_gradient_correction_removes_the_push_of_a_sheared_arrangement():
+    """Model M12: on a lattice sheared by x -> x + 0.15 y (the kernel's m_xy != 0) the MPS gradient of a hydrostatic
+    pressure has a component along x, which would push a flow; with the correction it has none, and on the regular
+    lattice the correction changes nothing."""
+    x0, interior, _, _, re, kernel, n0, _ = square_lattice(3.1, CUBIC, dl=DL)
+    n = len(x0)
+    phase, rho0 = np.zeros(n, np.int8), np.array([1000.0])
+    for shear in (0.0, 0.15):
+        x = x0 + np.column_stack([shear * x0[:, 1], np.zeros(n)])
+        nbr, cnt = neighbour_rows(x, n, re)
+        p = 1000.0 * 9.81 * (0.3 - x[:, 1])
+        plain, corrected = np.zeros((n, 2)), np.zeros((n, 2))
+        for form in (int(PressureGradient.PLAIN), int(PressureGradient.MIN)):
+            pressure_acceleration(p, x, phase, nbr, cnt, n, re, kernel, 0.0, n0, 2, rho0, form, False, plain)
+            pressure_acceleration(p, x, phase, nbr, cnt, n, re, kernel, 0.0, n0, 2, rho0, form, True, corrected)
+            if shear == 0.0:
+                np.testing.assert_allclose(corrected[interior], plain[interior], rtol=1e-12, atol=1e-9)
+            else:
+                assert np.abs(plain[interior, 0]).min() > 0.005 * 9.81  # the sheared kernel's push along x (0.012 g)
+                np.testing.assert_allclose(corrected[interior, 0], 0.0, atol=1e-9)
+                # the vertical part keeps the kernel's own moment m_yy (D M^-1, not M^-1): g m_yy
+                assert np.all(np.abs(corrected[interior, 1] - 9.81) < 0.05 * 9.81)
 
 
 def test_viscous_laplacian_of_quadratic_field_is_exact(lattice):

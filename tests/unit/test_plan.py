@@ -225,8 +225,16 @@ def test_as_codes_spells_every_field():
         "continuity_density": False,
         "surface_pressure": False,
         "wall_pressure_from_material": True,  # the default (M11)
+        "gradient_correction": False,  # auto: no Newtonian fluid in the scene (M12)
     }
     assert set(codes) == set(StepPlan._fields)
+
+
+def test_the_gradient_correction_is_on_with_a_fluid_and_as_set():
+    """Model M12: auto = on in a scene with a Newtonian fluid, off in a granular one; true/false as set."""
+    assert plan_of(WATER).gradient_correction and not plan_of(COLLAPSE, PAPER_BEADS).gradient_correction
+    assert not plan_of(WATER, "numerics.gradient_correction=false").gradient_correction
+    assert plan_of(COLLAPSE, PAPER_BEADS, "numerics.gradient_correction=true").gradient_correction
 
 
 def test_shifting_runs_only_for_a_newtonian_fluid_and_continuity_when_asked():

@@ -10,6 +10,7 @@ from wcmps_cli.analysis.benchmarks.sheet_flow_transport import (
     MPM,
     WONG_PARKER,
     SheetFlowTransportProbe,
+    equilibrium_froude,
     sheet_thickness,
     transport_law,
 )
@@ -45,10 +46,10 @@ def test_sheet_thickness_counts_the_rows_of_moving_sediment():
 
 def test_the_channel_is_the_scene_of_its_references():
     probe = SheetFlowTransportProbe(load_case(CHANNEL))
-    assert probe.theta == pytest.approx(0.5, rel=1e-5) and probe.depth == pytest.approx(0.05)
-    assert probe.skipped == {}
-    low = SheetFlowTransportProbe(load_case(CHANNEL, ["gravity=[0.037082, -9.80993]"]))
-    assert low.theta == pytest.approx(0.1, rel=1e-5) and set(low.skipped) == {"*_sumer"}
+    assert probe.theta == pytest.approx(0.5, rel=1e-5) and probe.depth == pytest.approx(0.2)
+    assert probe.skipped == {} and probe.froude == pytest.approx(0.90, abs=0.01)
+    low = SheetFlowTransportProbe(load_case(CHANNEL, ["gravity=[0.009270, -9.809996]"]))
+    assert low.theta == pytest.approx(0.1, rel=1e-4) and set(low.skipped) == {"*_sumer"}
     still = SheetFlowTransportProbe(load_case(CHANNEL, ["gravity=[0.0, -9.81]"]))
     assert set(still.skipped) == {"*", "*_mpm", "*_wong_parker", "*_sumer"} and still.metrics() == {}
 
@@ -62,9 +63,22 @@ def test_fluxes_of_a_uniform_stream():
     for t in (0.0, 0.5, 1.0):
         probe.sample(t, s)
     m = probe.metrics()
-    assert m["q_w"] == pytest.approx(0.05 * 0.2) and m["depth_averaged_velocity"] == pytest.approx(0.2)
+    assert m["q_w"] == pytest.approx(0.2 * 0.2) and m["depth_averaged_velocity"] == pytest.approx(0.2)
+    assert m["froude_number"] == pytest.approx(0.2 / np.sqrt(9.81 * 0.2), rel=1e-4)
     assert m["q_s"] == pytest.approx(0.58 * 0.03 * 0.2)
     assert m["phi"] == pytest.approx(m["q_s"] / np.sqrt(0.54 * 9.81 * 0.0035**3), rel=1e-3)
     assert m["q_s_change"] == 0.0 and m["phi_ratio_mpm"] == pytest.approx(m["phi"] / m["phi_mpm"])
     pr = probe.profiles()
     assert np.nanmax(pr["c"]) == pytest.approx(0.58) and np.nanmax(pr["u_grain"]) == pytest.approx(0.2)
+
+
+def test_the_laws_are_left_out_of_supercritical_flow():
+    """Above Fr = 1 a mobile bed forms antidunes: the channel at H = 5 cm and theta = 0.5 (Fr 1.3) is not scored."""
+    # U = u* ln(11 H / k_s) / kappa, u* = sqrt(g H S): H = 0.2 m, S = 0.004725, k_s = 10.5 mm
+    u = np.sqrt(9.81 * 0.2 * 0.004725) * np.log(11 * 0.2 / 0.0105) / 0.41
+    assert equilibrium_froude(0.2, 0.004725, 9.81, 0.0105) == pytest.approx(u / np.sqrt(9.81 * 0.2), rel=1e-4)
+    shallow = ["domain.hi=[0.4, 0.12]", "geometry.blocks.1.hi=[0.4, 0.08]", "gravity=[0.185409, -9.808248]"]
+    probe = SheetFlowTransportProbe(load_case(CHANNEL, shallow))
+    assert probe.theta == pytest.approx(0.5, rel=1e-5) and probe.froude == pytest.approx(1.33, abs=0.01)
+    assert set(probe.skipped) == {"*_mpm", "*_wong_parker", "*_sumer"}
+    assert "supercritical" in probe.skipped["*_mpm"]

@@ -9,7 +9,8 @@ exact for the sums that are linear in the pairs:
 - pressure, per neighbour kind: the plain-form pair sum (model Eq. 9; pair density of
   section 6 in a water-sediment scene); Koshizuka's p_min shift (p_i - p_hat_i)/rho_i, which
   depends on all neighbours at once, is one more line, the difference between the
-  run's min form and the plain form over all neighbours;
+  run's min form and the plain form over all neighbours (with the gradient correction of model M12, which
+  depends on all neighbours too, that line holds it as well);
 - viscous, per neighbour kind: the explicit direct (Eq. 21) or uniform term with the
   rheology's mu_eff (the implicit step's own force is the same operator at u*);
 - elastic, per neighbour kind (elastic materials, model S1): the MPS divergence of the stress.
@@ -57,7 +58,7 @@ def force_budget(sim, region: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
     visc_plan = plan._replace(elastic=False)  # the elastic stress is its own line, and is not evolved here
     if plan.viscous == ViscousTerm.IMPLICIT:
         visc_plan = visc_plan._replace(viscous=ViscousTerm.DIRECT)
-    plain = plan._replace(pressure_gradient=int(PressureGradient.PLAIN))
+    plain = plan._replace(pressure_gradient=int(PressureGradient.PLAIN), gradient_correction=False)
     g = prm.forces
 
     def total(term_plan, wk, term):
@@ -83,5 +84,6 @@ def force_budget(sim, region: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         if plan.elastic:
             out["elastic", group] = total(plan, wk._replace(acc=np.zeros_like(wk.acc)), "elastic")
     full = sim.wk._replace(acc=np.zeros_like(sim.wk.acc))
-    out["pressure", "p_min shift"] = total(plan, full, "pressure") - total(plain, full, "pressure")
+    shift = "p_min shift+corr." if plan.gradient_correction else "p_min shift"
+    out["pressure", shift] = total(plan, full, "pressure") - total(plain, full, "pressure")
     return out

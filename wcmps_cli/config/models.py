@@ -522,6 +522,15 @@ class Numerics(Strict):
     pressure_gradient: Literal["min", "plain"] = Field(
         "min", description="min: (p_j - min p) stabilised form (Koshizuka & Oka 1996); plain: (p_j - p_i)"
     )
+    gradient_correction: bool | Literal["auto"] = Field(
+        "auto",
+        description="remove from the gradient part (p_j - p_i) of each material particle's pressure gradient the "
+        "cross-coupling of its kernel's second moment M = d/n0 sum_j r_ij r_ij W_ij / |r_ij|^2: D M^-1 with D its "
+        "diagonal, exact in direction for a linear pressure in a sheared arrangement (after Randles & Libersky 1996; "
+        "Khayyer & Gotoh 2011); not where det M < 0.95 (near a free surface) nor, with several phases, on rows with "
+        "another phase in the kernel; auto = on in a scene with a Newtonian fluid, off in a granular one "
+        "(docs/numerics.md, model M12)",
+    )
     clip_negative_pressure: bool = Field(
         True, description="set negative EOS pressures to zero (tensile-instability guard)"
     )

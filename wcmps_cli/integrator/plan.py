@@ -64,6 +64,7 @@ class StepPlan(NamedTuple):
     continuity_density: bool = False  # the material rows' number density carried by its rate, with diffusion (M9)
     surface_pressure: bool = False  # free-surface particles carry the weight of the layer above them (M10)
     wall_pressure_from_material: bool = False  # wall rows' pressure from the material next to them (M11)
+    gradient_correction: bool = False  # the pressure gradient corrected by the kernel's second moment (M12)
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -105,7 +106,22 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         continuity_density=num.density == "continuity",
         surface_pressure=num.free_surface_pressure == "hydrostatic",
         wall_pressure_from_material=num.wall_pressure == "material",
+        gradient_correction=gradient_correction(case),
     )
+
+
+def gradient_correction(case: Case) -> bool:
+    """``numerics.gradient_correction`` with ``auto`` resolved: on in a scene with a Newtonian fluid (model M12).
+
+    Measured in docs/numerics.md ("The pressure gradient in a sheared arrangement"): with water it takes the
+    hydrostatic push out of sheared water (the transport channel's water steady instead of braked by 35 % in 4 s,
+    the Martin & Moyce front and height closer); in the granular cases it lets the steep heaps run 1-1.3 deg further
+    past their angle (the beads' at dl = 5 mm 3.8 deg, outside the 3 deg bound), so they keep the plain MPS form.
+    """
+    flag = case.numerics.gradient_correction
+    if flag != "auto":
+        return bool(flag)
+    return any(m.rheology.model == "newtonian" for m in case.materials.values())
 
 
 def viscous_limit_ratio(prm: Params) -> float:
@@ -275,7 +291,8 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
     grad = PressureGradient(plan.pressure_gradient).name.lower()
     pair = ", pair density rho_ij" if plan.multiphase else ""
     normal = ", along the interface normal across phases" if plan.smooth_interface else ""
-    steps.append(("pressure gradient", f"{grad} form{pair}{normal}"))
+    corrected = ", corrected by the kernel's second moment (M12)" if plan.gradient_correction else ""
+    steps.append(("pressure gradient", f"{grad} form{pair}{normal}{corrected}"))
     steps.append(("correction", "u += dt a_p, r += dt^2 a_p"))
     if plan.continuity_density:
         steps.append(("density update", "n += dt Dn/Dt of the correction's displacement; p = Tait(n)"))

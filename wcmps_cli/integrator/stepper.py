@@ -629,12 +629,13 @@ def pressure_gradient_term(plan, p, x, kind, phase, n_mat, reuse_still, prm, wk)
                 )  # fmt: skip
         pressure_acceleration_multiphase(
             p, x, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, lat.n0, lat.dim,
-            eos.rho0, plan.pressure_gradient, wk.held, plan.erosion, wk.normal, plan.smooth_interface, wk.acc,
+            eos.rho0, plan.pressure_gradient, wk.held, plan.erosion, wk.normal, plan.smooth_interface,
+            plan.gradient_correction, wk.acc,
         )  # fmt: skip
     else:
         pressure_acceleration(
             p, x, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, lat.n0, lat.dim, eos.rho0,
-            plan.pressure_gradient, wk.acc,
+            plan.pressure_gradient, plan.gradient_correction, wk.acc,
         )  # fmt: skip
 
 

@@ -40,7 +40,7 @@ from ..operators.rows import interleaved_row
 from ..operators.weights import PAIR_MATH, weight_r2
 from .bed_mobility import skipped_held_row
 from .eos import GAMMA, tait_pressure
-from .pressure import kernel_min_pressure
+from .pressure import corrected_gradient, kernel_min_pressure, kernel_second_moment
 from .rheology import count_above
 
 
@@ -220,7 +220,7 @@ def pressure_pair_sums(p, x, kind, phase, nbr, nbr_count, i, re, kernel, period,
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def pressure_acceleration_multiphase(
     p, x, kind, phase, nbr, nbr_count, n_mat, re, kernel, period, n0, dim, rho0, form, held, skip_held, normal, smooth,
-    out,
+    correct, out,
 ):  # fmt: skip
     """a_i = -d/n0 sum_j [(p_j - p_i)/rho_ij + (p_i - p_hat_i)/rho_i] r_ij/|r_ij|^2 W_ij  [m/s^2] (model Eq. 9, 26).
 
@@ -237,6 +237,9 @@ def pressure_acceleration_multiphase(
     overwrites them.  With ``smooth`` (``numerics.phase_interface: smooth``) a pair across phases pushes along the
     interface normal only: its r_ij is :func:`interface_offset` of ``normal`` (n, 2), so the interface is smooth
     at the particle scale and a grain surface's roughness acts only through the bed-shear law (model E5).
+    With ``correct`` a row whose kernel holds one phase (walls aside) has its pair sum (the (p_j - p_i) part)
+    corrected as in model M12 (:func:`~wcmps_cli.physics.pressure.corrected_gradient`), the p_min shift added as it
+    is; rows at an interface keep the pair forms above.
     """
     c = dim / n0
     re2 = re * re
@@ -259,6 +262,10 @@ def pressure_acceleration_multiphase(
             gx, gy, ex, ey = pressure_pair_sums(
                 p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, False, c
             )
+        if correct:
+            mxx, mxy, myy, mixed = kernel_second_moment(x, kind, phase, nbr, nbr_count, i, re, kernel, period, c)
+            if not mixed:
+                gx, gy = corrected_gradient(gx, gy, mxx, mxy, myy)
         shift = (pi - phat) / rho_i
         out[i, 0] = -c * (gx + shift * ex)
         out[i, 1] = -c * (gy + shift * ey)

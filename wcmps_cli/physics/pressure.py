@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from numba import njit, prange
 
-from ..codes import PressureGradient
+from ..codes import N_MATERIAL_KINDS, PressureGradient
 from ..neighbours.periodic import pair_dx
 from ..operators.weights import PAIR_MATH, weight_r2
 
@@ -26,14 +26,39 @@ def kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period):
     return phat
 
 
+CORRECTION_MIN_DET = 0.95  # det of the kernel's second moment below which the gradient is left uncorrected [-]
+
+
+@njit(cache=True, inline="always")
+def corrected_gradient(gx, gy, mxx, mxy, myy):
+    """The MPS gradient sum (gx, gy) with the cross-coupling of its kernel's second moment removed (model M12).
+
+    M = d/n0 sum_j r_ij r_ij W_ij / |r_ij|^2 = [[mxx, mxy], [mxy, myy]] is the identity in a full kernel on a
+    regular lattice, and the MPS gradient of a linear field phi is M grad(phi).  A sheared arrangement of
+    particles has m_xy != 0, and the hydrostatic gradient then pushes along the flow by rho g m_xy: in the
+    transport channel (docs/validation.md 5.9) 2.5 times the water's weight along the slope.  Returned: D M^-1 g
+    with D = diag(mxx, myy), the gradient that a kernel of the same per-axis moments without the cross term would
+    give; exact in direction for a linear field in any arrangement, and unchanged where M is diagonal (a lattice,
+    the cut kernels at a flat free surface).  The full inverse M^-1 (Randles & Libersky 1996; Khayyer & Gotoh
+    2011) also rescales each axis, and in the tank at rest its near-surface rows then take an odd-even pattern
+    (docs/numerics.md).  Where det M < CORRECTION_MIN_DET (a kernel more than half empty) nothing is changed.
+    """
+    det = mxx * myy - mxy * mxy
+    if det < CORRECTION_MIN_DET:
+        return gx, gy
+    return mxx * (myy * gx - mxy * gy) / det, myy * (mxx * gy - mxy * gx) / det
+
+
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, period, n0, dim, rho0, form, out):
+def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, period, n0, dim, rho0, form, correct, out):
     """a_i = -(1/rho_i) d/n0 sum_j (p_j - p_hat_i) r_ij/|r_ij|^2 W_ij  [m/s^2].
 
     Ghost particles enter with the pressure extrapolated from their wall row
     (:func:`~wcmps_cli.physics.boundaries.extrapolate_ghost_pressure`); p_hat_i is
     min(p_i, p_j in the kernel) for the MIN form and p_i for the PLAIN form.
-    rho_i is the particle's reference density rho0[phase_i].
+    rho_i is the particle's reference density rho0[phase_i].  With ``correct`` (model M12) the gradient part,
+    sum_j (p_j - p_i) e_j with e_j = r_ij W_ij/|r_ij|^2, is multiplied by the inverse of the kernel's second moment
+    (:func:`corrected_gradient`) and the MIN form's stabilising part (p_i - p_hat_i) sum_j e_j is added as it is.
     """
     c = dim / n0
     re2 = re * re
@@ -41,15 +66,64 @@ def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, period
         phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period) if form == PressureGradient.MIN else p[i]
         gx = 0.0
         gy = 0.0
-        for k in range(nbr_count[i]):
-            j = nbr[i, k]
-            dx = pair_dx(x[j, 0], x[i, 0], period)
-            dy = x[j, 1] - x[i, 1]
-            r2 = dx * dx + dy * dy
-            # W = 0 beyond re; coincident particles (r2 = 0) give NaN, which the guards report.
-            f = (p[j] - phat) * weight_r2(r2, re, kernel) / r2
-            gx += f * dx
-            gy += f * dy
+        if correct:
+            pi = p[i]
+            ex = 0.0
+            ey = 0.0
+            mxx = 0.0
+            mxy = 0.0
+            myy = 0.0
+            for k in range(nbr_count[i]):
+                j = nbr[i, k]
+                dx = pair_dx(x[j, 0], x[i, 0], period)
+                dy = x[j, 1] - x[i, 1]
+                r2 = dx * dx + dy * dy
+                wr = weight_r2(r2, re, kernel) / r2
+                f = (p[j] - pi) * wr
+                gx += f * dx
+                gy += f * dy
+                ex += wr * dx
+                ey += wr * dy
+                mxx += wr * dx * dx
+                mxy += wr * dx * dy
+                myy += wr * dy * dy
+            gx, gy = corrected_gradient(gx, gy, c * mxx, c * mxy, c * myy)
+            gx += (pi - phat) * ex
+            gy += (pi - phat) * ey
+        else:
+            for k in range(nbr_count[i]):
+                j = nbr[i, k]
+                dx = pair_dx(x[j, 0], x[i, 0], period)
+                dy = x[j, 1] - x[i, 1]
+                r2 = dx * dx + dy * dy
+                # W = 0 beyond re; coincident particles (r2 = 0) give NaN, which the guards report.
+                f = (p[j] - phat) * weight_r2(r2, re, kernel) / r2
+                gx += f * dx
+                gy += f * dy
         s = -c / rho0[phase[i]]
         out[i, 0] = s * gx
         out[i, 1] = s * gy
+
+
+@njit(cache=True, inline="always")
+def kernel_second_moment(x, kind, phase, nbr, nbr_count, i, re, kernel, period, c):
+    """(m_xx, m_xy, m_yy, mixed) of particle i's kernel: c sum_j r_ij r_ij W_ij / |r_ij|^2 [-] over every
+    neighbour (walls and ghosts included), and whether a material neighbour of another phase is among them."""
+    mxx = 0.0
+    mxy = 0.0
+    myy = 0.0
+    mixed = False
+    for k in range(nbr_count[i]):
+        j = nbr[i, k]
+        dx = pair_dx(x[j, 0], x[i, 0], period)
+        dy = x[j, 1] - x[i, 1]
+        r2 = dx * dx + dy * dy
+        if r2 == 0.0:
+            continue
+        wr = weight_r2(r2, re, kernel) / r2
+        mxx += wr * dx * dx
+        mxy += wr * dx * dy
+        myy += wr * dy * dy
+        if kind[j] < N_MATERIAL_KINDS and phase[j] != phase[i]:
+            mixed = True
+    return c * mxx, c * mxy, c * myy, mixed

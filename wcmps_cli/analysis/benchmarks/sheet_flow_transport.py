@@ -20,8 +20,15 @@ run), from the particles:
   ``mobile_fraction`` of the surface grains' (the fastest row holding any sediment), against Sumer et al. (1996)
   delta_s / d = 10 theta (their sheet-flow experiments span theta ~ 0.5-3; the comparison is made from
   theta = 0.5, ``SUMER_THETA_MIN``; below it only the thickness is given);
-- the water discharge q_w = sum_water dl^2 u_x / L [m^2/s], the depth-averaged velocity U = q_w / H, and the
-  steadiness of both fluxes: the relative change of their means between the two halves of the averaging window.
+- the water discharge q_w = sum_water dl^2 u_x / L [m^2/s], the depth-averaged velocity U = q_w / H, its Froude
+  number Fr = U / sqrt(g cos(beta) H), and the steadiness of both fluxes: the relative change of their means between
+  the two halves of the averaging window.
+
+The laws are fits to flume data of uniform flow over a plane or dune-covered bed, which is subcritical.  Above
+Fr = 1 a mobile bed forms antidunes and the flow is not uniform (Kennedy 1963); in the channel at H = 5 cm and
+theta = 0.5 (Fr 1.3) the bed's surface broke up and the water slowed by two thirds within 4 s.  So the scene's
+equilibrium Froude number, from the bed's wall function (model E5, the log law over the depth:
+U = u* ln(11 H / k_s) / kappa, u* = sqrt(g H S)), must be below 1 for the laws to be compared (``FROUDE_MAX``).
 
 Series (``sheet_flow_transport_series.csv``): t [s], q_s, q_w [m^2/s]; profiles
 (``sheet_flow_transport_profiles.csv`` and ``.png``): per row of height dl, the time-averaged water and grain
@@ -34,6 +41,7 @@ Wong, M. & Parker, G. (2006) Reanalysis and correction of bed-load relation of M
 their own database. J. Hydraul. Eng. 132(11):1159-1168.
 Sumer, B. M., Kozakiewicz, A., Fredsoe, J. & Deigaard, R. (1996) Velocity and concentration profiles in
 sheet-flow layer of movable bed. J. Hydraul. Eng. 122(10):549-558.
+Kennedy, J. F. (1963) The mechanics of dunes and antidunes in erodible-bed channels. J. Fluid Mech. 16(4):521-544.
 """
 
 from __future__ import annotations
@@ -47,6 +55,7 @@ import numpy as np
 from ...codes import Kind
 from ...config.analysis import SheetFlowTransportAnalysis
 from ...config.models import Case
+from ...physics.bed_mobility import KARMAN
 from ...state import ParticleState
 from ..plotting import pyplot, save_figure
 from ..probe import Probe
@@ -56,6 +65,15 @@ WONG_PARKER = (3.97, 0.0495)  # Wong & Parker (2006)
 SUMER = 10.0  # sheet thickness delta_s / d = 10 theta (Sumer et al. 1996)
 SUMER_THETA_MIN = 0.5  # below it Sumer et al.'s sheet-flow data do not reach
 SEDIMENT_ROW = 0.05  # a row holds sediment where its concentration exceeds this fraction of the bed's [-]
+FROUDE_MAX = 1.0  # the laws are compared only in subcritical flow (no antidunes) [-]
+
+
+def equilibrium_froude(depth: float, slope: float, g: float, roughness: float) -> float:
+    """Froude number U / sqrt(g cos(beta) H) [-] of uniform flow of depth H [m] down a slope S = sin(beta) [-] over a
+    bed of roughness k_s [m], U = u* ln(11 H / k_s) / kappa with u* = sqrt(g H S) (Keulegan 1938; the bed's wall
+    function, model E5, with the bed at rest, and its floor of 1 on the logarithm); g [m/s^2]."""
+    u = math.sqrt(g * depth * slope) * max(math.log(11.0 * depth / roughness), 1.0) / KARMAN
+    return u / math.sqrt(g * math.sqrt(1.0 - slope * slope) * depth)
 
 
 def transport_law(theta: float, law: tuple[float, float]) -> float:
@@ -98,6 +116,9 @@ class SheetFlowTransportProbe(Probe):
         self.bed_top = blocks["sediment"].box[1][1] if "sediment" in blocks else case.domain.lo[1]
         self.depth = (blocks["fluid"].box[1][1] if "fluid" in blocks else self.bed_top) - self.bed_top  # H [m]
         self.theta = self.depth * self.slope / ((self.rho_s / self.rho - 1.0) * self.d)
+        rough = sed[0].erosion.roughness
+        k_s = 3.0 * self.d if rough == "auto" else rough
+        self.froude = equilibrium_froude(self.depth, self.slope, case.g_abs, k_s) if self.slope > 0.0 else 0.0
         n_rows = int(math.ceil((case.domain.hi[1] - case.domain.lo[1]) / self.dl))
         self.sums = np.zeros((4, n_rows))  # per row: sum u_water, sum u_grain, count water, count grain (samples)
         self.n_avg = 0
@@ -108,7 +129,15 @@ class SheetFlowTransportProbe(Probe):
         for name, law in (("mpm", MPM), ("wong_parker", WONG_PARKER)):
             if self.theta <= law[1]:
                 self.skip(f"*_{name}", f"theta = {self.theta:.3g} is below the law's threshold {law[1]}")
-        if self.theta < SUMER_THETA_MIN * (1.0 - 1e-3):  # the slope is given to 6 digits
+            elif self.froude >= FROUDE_MAX:
+                self.skip(
+                    f"*_{name}",
+                    f"the flow is supercritical (equilibrium Froude number {self.froude:.2f}): "
+                    "a mobile bed forms antidunes, the law is for subcritical uniform flow",
+                )
+        if self.froude >= FROUDE_MAX:
+            self.skip("*_sumer", f"the flow is supercritical (equilibrium Froude number {self.froude:.2f})")
+        elif self.theta < SUMER_THETA_MIN * (1.0 - 1e-3):  # the slope is given to 6 digits
             self.skip(
                 "*_sumer", f"theta = {self.theta:.3g} < {SUMER_THETA_MIN}: below the sheet-flow range of Sumer et al."
             )
@@ -173,6 +202,8 @@ class SheetFlowTransportProbe(Probe):
             "phi": phi,
             "q_w": q_w,
             "depth_averaged_velocity": q_w / self.depth,
+            "froude_number": q_w / self.depth / math.sqrt(self.g * math.sqrt(1.0 - self.slope**2) * self.depth),
+            "froude_number_equilibrium": self.froude,
             "q_s_change": change(1),
             "q_w_change": change(2),
             "sheet_thickness": delta,
