@@ -17,10 +17,10 @@
 # u* = sqrt(g H S), k_s = 3 d.
 # Run: wcmps run cases/sheet_flow_channel.yaml  (dl = 5 mm: 3,680 material particles, 4,000 in all, ~90,000 steps
 # to 4 s, about 4 min on one core; see docs/validation.md).
-# Known limit: the shipped bed's Herschel-Bulkley consistency (1.5 Pa s) caps the speed of a freed surface row at
-# (tau_b - tau_y) dl / mu0, a few cm/s, so the flux is 0.14 of Wong & Parker's here; a mu(I) bed
-# (cases/studies/sheet_flow_transport_mu_i.yaml) carries 1.2 times it at theta = 0.5 but nothing below theta ~ 0.2,
-# the Coulomb strength of a surface parcel dl deep (docs/validation.md 5.9, issue 23).
+# Known limit: the shipped bed's Herschel-Bulkley consistency (1.5 Pa s, the dry beads' value) caps the speed of a
+# freed surface row at (tau_b - tau_y) dl / mu0, a few cm/s, so the flux is 0.27 of Wong & Parker's here; a mu(I) bed
+# (cases/studies/sheet_flow_transport_mu_i.yaml) carries 1.5 times it (0.75 of MPM) at theta = 0.5, but little below
+# theta ~ 0.2, where a surface parcel dl deep is too strong for the water (docs/validation.md 5.9, issue 23).
 name: sheet_flow_channel
 description: Steady uniform flow over a PVC bed in a periodic channel, theta = 0.5
 domain: {lo: [0.0, 0.0], hi: [0.4, 0.26]}

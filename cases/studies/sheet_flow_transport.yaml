@@ -5,8 +5,8 @@
 # the water discharge and the depth-averaged velocity, with how steady the fluxes were over the last 1.5 s.
 # The water starts at the speed at which the bed's wall function (log law over the depth, model E5) carries its
 # weight, u0 = u* ln(11 H / k_s) / kappa with u* = sqrt(g H S), k_s = 3 d (cases/sheet_flow_channel.yaml).
-# Run: wcmps study cases/studies/sheet_flow_transport.yaml --out runs/sheet_flow_transport   (five runs of the
-# 1,600-particle channel to 4 s; docs/validation.md gives the wall times)
+# Run: wcmps study cases/studies/sheet_flow_transport.yaml --workers 2 --out runs/sheet_flow_transport   (five runs
+# of the 4,000-particle channel to 4 s, about 15 min on 2 cores; docs/validation.md 5.9 gives the figures)
 study: sheet_flow_transport
 description: >
   Uniform open-channel flow over a PVC bed, periodic in x, at Shields numbers 0.05-0.5.

@@ -3,10 +3,12 @@
 # fitted here), d = 3.5 mm, grain density 1540 kg/m^3, the static (buoyant overburden) effective pressure, so that the
 # strength of the surface grains is that of their own weight and no consistency (1.5 Pa s in the shipped bed) resists
 # the sheet's shear.  Option (b) of issue 23, measured side by side with the shipped bed (docs/validation.md 5.9).
-# Measured (session 10, dl = 5 mm, 1,600 particles, 1 thread, 57-67 s each): Phi / Wong-Parker = 0 / 0.10 / 0.05 /
-# 0.58 / 0.004 at theta = 0.05 / 0.1 / 0.2 / 0.3 / 0.5 (with every interface pair projected: 0 / 0.07 / 0.02 / 0.75 /
-# 0.67; docs/validation.md 5.9).
-# Run: wcmps study cases/studies/sheet_flow_transport_mu_i.yaml --workers 2   (~5 min on 2 cores)
+# Measured (session 13, H = 0.2 m, with the corrected pressure gradient M12; dl = 5 mm, 4,000 particles, 1 thread,
+# 247-272 s each): Phi / Wong-Parker = 170 (Phi 0.0075 where the law gives 4e-5) / 0.36 / 0.39 / 2.19 / 1.52 and
+# Phi / MPM = 5.7 / 0.17 / 0.19 / 1.07 / 0.75 at theta = 0.05 / 0.1 / 0.2 / 0.3 / 0.5; the water steady (discharge
+# within 1.2 % over the last 1.5 s).  Below theta ~ 0.2 a surface parcel dl deep is too strong to move
+# (docs/validation.md 5.9).  Earlier sessions, at H = 5 cm (supercritical at theta >= 0.3): docs/validation.md 5.9.
+# Run: wcmps study cases/studies/sheet_flow_transport_mu_i.yaml --workers 2   (~13 min on 2 cores)
 study: sheet_flow_transport_mu_i
 description: >
   The transport channel of sheet_flow_transport with a mu(I) bed: mu_s = tan 27 deg, Jop et al.'s increments, the
