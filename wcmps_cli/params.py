@@ -461,7 +461,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 1,
                 d,
                 (rho_g - rho_w) * g * d,
-                3.0 * d if e.roughness == "auto" else e.roughness,
+                e.nikuradse_roughness,
                 1 if e.shear_velocity == "depth_averaged" else 0,
                 theta_c,
                 0.0 if e.mobile_depth == "sheet_flow" else e.mobile_depth,

@@ -20,7 +20,7 @@ from wcmps_cli.neighbours.cell_list import brute_force_neighbours
 from wcmps_cli.operators.weights import lattice_constants
 from wcmps_cli.physics.boundaries import wall_pressure_from_material
 from wcmps_cli.physics.eos import density_and_pressure, hydrostatic_surface_pressure
-from wcmps_cli.physics.pressure import pressure_acceleration
+from wcmps_cli.physics.pressure import kernel_second_moment, pressure_acceleration
 from wcmps_cli.physics.viscosity import viscous_acceleration_uniform
 
 from ..helpers import coarse_case, neighbour_rows, square_lattice
@@ -165,7 +165,7 @@ def test_the_gradient_correction_removes_the_push_of_a_sheared_arrangement():
     lattice the correction changes nothing."""
     x0, interior, _, _, re, kernel, n0, _ = square_lattice(3.1, CUBIC, dl=DL)
     n = len(x0)
-    phase, rho0 = np.zeros(n, np.int8), np.array([1000.0])
+    phase, rho0, kind = np.zeros(n, np.int8), np.array([1000.0]), np.full(n, Kind.FLUID, np.int8)
     for shear in (0.0, 0.15):
         x = x0 + np.column_stack([shear * x0[:, 1], np.zeros(n)])
         nbr, cnt = neighbour_rows(x, n, re)
@@ -179,8 +179,9 @@ def test_the_gradient_correction_removes_the_push_of_a_sheared_arrangement():
             else:
                 assert np.abs(plain[interior, 0]).min() > 0.005 * 9.81  # the sheared kernel's push along x (0.012 g)
                 np.testing.assert_allclose(corrected[interior, 0], 0.0, atol=1e-9)
-                # the vertical part keeps the kernel's own moment m_yy (D M^-1, not M^-1): g m_yy
-                assert np.all(np.abs(corrected[interior, 1] - 9.81) < 0.05 * 9.81)
+                # D M^-1 M grad p = D grad p: the vertical part keeps the kernel's own moment, a_y = g m_yy
+                m_yy = [kernel_second_moment(x, kind, phase, nbr, cnt, i, re, kernel, 0.0, 2 / n0)[2] for i in range(n)]
+                np.testing.assert_allclose(corrected[interior, 1], 9.81 * np.array(m_yy)[interior], rtol=1e-9)
 
 
 def test_viscous_laplacian_of_quadratic_field_is_exact(lattice):

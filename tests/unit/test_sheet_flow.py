@@ -74,9 +74,9 @@ def test_fluxes_of_a_uniform_stream():
 
 def test_the_laws_are_left_out_of_supercritical_flow():
     """Above Fr = 1 a mobile bed forms antidunes: the channel at H = 5 cm and theta = 0.5 (Fr 1.3) is not scored."""
-    # U = u* ln(11 H / k_s) / kappa, u* = sqrt(g H S): H = 0.2 m, S = 0.004725, k_s = 10.5 mm
-    u = np.sqrt(9.81 * 0.2 * 0.004725) * np.log(11 * 0.2 / 0.0105) / 0.41
-    assert equilibrium_froude(0.2, 0.004725, 9.81, 0.0105) == pytest.approx(u / np.sqrt(9.81 * 0.2), rel=1e-4)
+    # by hand: u* = sqrt(9.81 x 0.2 x 0.004725) = 0.09629 m/s, U = u* ln(11 x 0.2 / 0.0105) / 0.41 = 1.2552 m/s,
+    # sqrt(g cos(beta) H) = 1.4007 m/s
+    assert equilibrium_froude(0.2, 0.004725, 9.81, 0.0105) == pytest.approx(0.8961, abs=2e-4)
     shallow = ["domain.hi=[0.4, 0.12]", "geometry.blocks.1.hi=[0.4, 0.08]", "gravity=[0.185409, -9.808248]"]
     probe = SheetFlowTransportProbe(load_case(CHANNEL, shallow))
     assert probe.theta == pytest.approx(0.5, rel=1e-5) and probe.froude == pytest.approx(1.33, abs=0.01)

@@ -175,6 +175,11 @@ class Erosion(Strict):
         "of each strip (a wall function for the turbulent shear the resolved laminar water does not carry)",
     )
 
+    @property
+    def nikuradse_roughness(self) -> float:
+        """k_s of the log law [m]: ``roughness``, or 3 d for auto."""
+        return 3.0 * self.grain_diameter if self.roughness == "auto" else self.roughness
+
     @field_validator("critical_shields", "roughness", "mobile_depth", "rest_speed")
     @classmethod
     def _positive(cls, v):
@@ -528,8 +533,8 @@ class Numerics(Strict):
         "cross-coupling of its kernel's second moment M = d/n0 sum_j r_ij r_ij W_ij / |r_ij|^2: D M^-1 with D its "
         "diagonal, exact in direction for a linear pressure in a sheared arrangement (after Randles & Libersky 1996; "
         "Khayyer & Gotoh 2011); not where det M < 0.95 (near a free surface) nor, with several phases, on rows with "
-        "another phase in the kernel; auto = on in a scene with a Newtonian fluid, off in a granular one "
-        "(docs/numerics.md, model M12)",
+        "another phase in the kernel or an interface normal; auto = on in a scene with a Newtonian fluid, off in a "
+        "granular one (docs/numerics.md, model M12)",
     )
     clip_negative_pressure: bool = Field(
         True, description="set negative EOS pressures to zero (tensile-instability guard)"

@@ -24,7 +24,7 @@ from ..codes import (
     WallVelocity,
     from_name,
 )
-from ..config.models import Case, HerschelBulkley, MuI
+from ..config.models import Case, HerschelBulkley, MuI, Newtonian
 from ..params import (
     Params,
     artificial_viscosity_alpha,
@@ -121,7 +121,7 @@ def gradient_correction(case: Case) -> bool:
     flag = case.numerics.gradient_correction
     if flag != "auto":
         return bool(flag)
-    return any(m.rheology.model == "newtonian" for m in case.materials.values())
+    return any(isinstance(m.rheology, Newtonian) for m in case.materials.values())
 
 
 def viscous_limit_ratio(prm: Params) -> float:

@@ -237,9 +237,10 @@ def pressure_acceleration_multiphase(
     overwrites them.  With ``smooth`` (``numerics.phase_interface: smooth``) a pair across phases pushes along the
     interface normal only: its r_ij is :func:`interface_offset` of ``normal`` (n, 2), so the interface is smooth
     at the particle scale and a grain surface's roughness acts only through the bed-shear law (model E5).
-    With ``correct`` a row whose kernel holds one phase (walls aside) has its pair sum (the (p_j - p_i) part)
-    corrected as in model M12 (:func:`~wcmps_cli.physics.pressure.corrected_gradient`), the p_min shift added as it
-    is; rows at an interface keep the pair forms above.
+    With ``correct`` a row whose kernel holds one phase (walls aside) and that has no interface normal (a bed
+    surface grain has one from the bed's shape) has its pair sum (the (p_j - p_i) part) corrected as in model M12
+    (:func:`~wcmps_cli.physics.pressure.corrected_gradient`), the p_min shift added as it is; rows at an interface
+    keep the pair forms above.
     """
     c = dim / n0
     re2 = re * re
@@ -254,7 +255,8 @@ def pressure_acceleration_multiphase(
         rho_i = rho0[phase[i]]
         own = 1.0 / rho_i  # 2 / (rho_i + rho_j) of a boundary neighbour, or of one of i's phase
         # a row with no other phase in its kernel has a zero normal: it takes the loop without the projection
-        if smooth and (normal[i, 0] != 0.0 or normal[i, 1] != 0.0):
+        at_interface = smooth and (normal[i, 0] != 0.0 or normal[i, 1] != 0.0)
+        if at_interface:
             gx, gy, ex, ey = pressure_pair_sums(
                 p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, True, c
             )
@@ -262,7 +264,7 @@ def pressure_acceleration_multiphase(
             gx, gy, ex, ey = pressure_pair_sums(
                 p, x, kind, phase, nbr, nbr_count, i, re, kernel, period, rho0, own, normal, False, c
             )
-        if correct:
+        if correct and not at_interface:  # an interface row keeps its pair forms (its normal says so when smooth)
             mxx, mxy, myy, mixed = kernel_second_moment(x, kind, phase, nbr, nbr_count, i, re, kernel, period, c)
             if not mixed:
                 gx, gy = corrected_gradient(gx, gy, mxx, mxy, myy)

@@ -66,40 +66,32 @@ def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, period
         phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period) if form == PressureGradient.MIN else p[i]
         gx = 0.0
         gy = 0.0
-        if correct:
-            pi = p[i]
-            ex = 0.0
-            ey = 0.0
-            mxx = 0.0
-            mxy = 0.0
-            myy = 0.0
-            for k in range(nbr_count[i]):
-                j = nbr[i, k]
-                dx = pair_dx(x[j, 0], x[i, 0], period)
-                dy = x[j, 1] - x[i, 1]
-                r2 = dx * dx + dy * dy
-                wr = weight_r2(r2, re, kernel) / r2
-                f = (p[j] - pi) * wr
-                gx += f * dx
-                gy += f * dy
+        ex = 0.0  # with ``correct``: sum_j e_j and the kernel's second moment
+        ey = 0.0
+        mxx = 0.0
+        mxy = 0.0
+        myy = 0.0
+        for k in range(nbr_count[i]):
+            j = nbr[i, k]
+            dx = pair_dx(x[j, 0], x[i, 0], period)
+            dy = x[j, 1] - x[i, 1]
+            r2 = dx * dx + dy * dy
+            # W = 0 beyond re; coincident particles (r2 = 0) give NaN, which the guards report.
+            wr = weight_r2(r2, re, kernel) / r2
+            f = (p[j] - phat) * wr
+            gx += f * dx
+            gy += f * dy
+            if correct:
                 ex += wr * dx
                 ey += wr * dy
                 mxx += wr * dx * dx
                 mxy += wr * dx * dy
                 myy += wr * dy * dy
-            gx, gy = corrected_gradient(gx, gy, c * mxx, c * mxy, c * myy)
-            gx += (pi - phat) * ex
-            gy += (pi - phat) * ey
-        else:
-            for k in range(nbr_count[i]):
-                j = nbr[i, k]
-                dx = pair_dx(x[j, 0], x[i, 0], period)
-                dy = x[j, 1] - x[i, 1]
-                r2 = dx * dx + dy * dy
-                # W = 0 beyond re; coincident particles (r2 = 0) give NaN, which the guards report.
-                f = (p[j] - phat) * weight_r2(r2, re, kernel) / r2
-                gx += f * dx
-                gy += f * dy
+        if correct:  # correct the gradient part sum_j (p_j - p_i) e_j, keep the shift (p_i - p_hat) sum_j e_j
+            shift = p[i] - phat
+            gx, gy = corrected_gradient(gx - shift * ex, gy - shift * ey, c * mxx, c * mxy, c * myy)
+            gx += shift * ex
+            gy += shift * ey
         s = -c / rho0[phase[i]]
         out[i, 0] = s * gx
         out[i, 1] = s * gy

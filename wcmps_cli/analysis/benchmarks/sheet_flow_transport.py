@@ -73,6 +73,11 @@ def equilibrium_froude(depth: float, slope: float, g: float, roughness: float) -
     bed of roughness k_s [m], U = u* ln(11 H / k_s) / kappa with u* = sqrt(g H S) (Keulegan 1938; the bed's wall
     function, model E5, with the bed at rest, and its floor of 1 on the logarithm); g [m/s^2]."""
     u = math.sqrt(g * depth * slope) * max(math.log(11.0 * depth / roughness), 1.0) / KARMAN
+    return froude_number(u, depth, slope, g)
+
+
+def froude_number(u: float, depth: float, slope: float, g: float) -> float:
+    """U / sqrt(g cos(beta) H) [-] of a depth-averaged velocity U [m/s] in water H [m] deep on a slope S = sin(beta)."""
     return u / math.sqrt(g * math.sqrt(1.0 - slope * slope) * depth)
 
 
@@ -116,8 +121,7 @@ class SheetFlowTransportProbe(Probe):
         self.bed_top = blocks["sediment"].box[1][1] if "sediment" in blocks else case.domain.lo[1]
         self.depth = (blocks["fluid"].box[1][1] if "fluid" in blocks else self.bed_top) - self.bed_top  # H [m]
         self.theta = self.depth * self.slope / ((self.rho_s / self.rho - 1.0) * self.d)
-        rough = sed[0].erosion.roughness
-        k_s = 3.0 * self.d if rough == "auto" else rough
+        k_s = sed[0].erosion.nikuradse_roughness
         self.froude = equilibrium_froude(self.depth, self.slope, case.g_abs, k_s) if self.slope > 0.0 else 0.0
         n_rows = int(math.ceil((case.domain.hi[1] - case.domain.lo[1]) / self.dl))
         self.sums = np.zeros((4, n_rows))  # per row: sum u_water, sum u_grain, count water, count grain (samples)
@@ -202,7 +206,7 @@ class SheetFlowTransportProbe(Probe):
             "phi": phi,
             "q_w": q_w,
             "depth_averaged_velocity": q_w / self.depth,
-            "froude_number": q_w / self.depth / math.sqrt(self.g * math.sqrt(1.0 - self.slope**2) * self.depth),
+            "froude_number": froude_number(q_w / self.depth, self.depth, self.slope, self.g),
             "froude_number_equilibrium": self.froude,
             "q_s_change": change(1),
             "q_w_change": change(2),
