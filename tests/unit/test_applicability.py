@@ -244,6 +244,28 @@ def test_the_two_layer_band_scores_the_front_the_scour_and_the_level_at_the_gate
     )
 
 
+def test_the_bed_shear_laws_band_lies_below_the_frictionless_one_and_needs_the_law():
+    probe = make_probe(load_case(EROSIONAL, COARSE_REFERENCE))
+    assert probe.roughness == pytest.approx(3 * 0.0035)  # k_s = 3 d, the case's bed-shear law
+    m = erosional_metrics(probe, 0.5)
+    for e in ("lo", "hi"):  # each end (one m) slower with the friction, and slower in time
+        law = [m[f"front_over_ritter_log_law_reference_{e}_t{t:g}"] for t in (0.25, 0.5, 0.75, 1)]
+        free = [m[f"front_over_ritter_reference_{e}_t{t:g}"] for t in (0.25, 0.5, 0.75, 1)]
+        assert all(a < b for a, b in zip(law, free)), (law, free)
+        assert all(a > b for a, b in zip(law, law[1:])), law
+    lo, hi = (m[f"front_over_ritter_log_law_reference_{e}_t1"] for e in ("lo", "hi"))
+    assert lo < hi < 0.5  # the run's front here (0.5) lies above this band at 1 s, by:
+    assert m["front_over_ritter_outside_log_law_reference_t1"] == pytest.approx(0.5 - hi, abs=1e-12)
+    assert m["scour_at_gate_log_law_reference_hi_m_t1"] > m["scour_at_gate_log_law_reference_lo_m_t1"] > 0.0
+    bare = make_probe(load_case(EROSIONAL, [*COARSE_REFERENCE, "materials.pvc_bed.erosion.bed_shear=false"]))
+    assert list(bare.skipped) == ["*log_law_reference*"] and "bed_shear" in bare.skipped["*log_law_reference*"]
+    m = erosional_metrics(bare, 0.5)
+    assert reported_skipped(bare, m) == [] and "front_over_ritter_reference_lo_t1" in m
+    assert not any("log_law" in k for k in m)
+    off = make_probe(load_case(EROSIONAL, [*COARSE_REFERENCE, "analysis.reference_bed_shear_law=false"]))
+    assert off.skipped == {} and not any("log_law" in k for k in erosional_metrics(off, 0.5))
+
+
 def test_the_band_needs_a_bed_of_grains_with_a_friction_angle_and_scales_with_the_depth():
     plain = load_case(EROSIONAL, [*COARSE_REFERENCE, "materials.pvc_bed.rheology={model: newtonian, viscosity: 1.0}"])
     probe = make_probe(plain)

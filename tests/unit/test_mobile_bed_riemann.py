@@ -1,7 +1,7 @@
 """The two-layer (sheet-flow) model of the erosional dam break (analysis/mobile_bed_riemann.py): Ritter's solution
 over a fixed bed, both phases' volumes to round-off, self-similarity without friction, the front and the scour
-against the sheet coefficient m, the friction's slowing of the front, the characteristic speeds of Eq. (5) and the
-velocity recovered from the momentum."""
+against the sheet coefficient m, the friction's slowing of the front (a constant C_f and the log law), the
+characteristic speeds of Eq. (5) and the velocity recovered from the momentum."""
 
 from __future__ import annotations
 
@@ -93,6 +93,29 @@ def test_bed_friction_slows_the_front_in_time():
     assert all(r < f for r, f in zip(rough, free))
     assert all(a > b for a, b in zip(rough, rough[1:])), rough
     assert rough[0] - rough[-1] > 2.0 * abs(free[0] - free[-1]), (rough, free)
+
+
+def test_the_log_law_friction_is_keulegans_and_a_rougher_bed_slows_the_front_more():
+    k_s = 0.01
+    for log_term in (3.0, 5.0):  # h = k_s e^L / 11 gives C_f = (kappa / L)^2
+        h = k_s * math.exp(log_term) / 11.0
+        assert mbr.log_law_friction(np.array([h]), k_s)[0] == pytest.approx((0.41 / log_term) ** 2, rel=1e-12)
+    shallow = mbr.log_law_friction(np.array([1e-6, k_s * math.e / 11.0, 0.0]), k_s)
+    assert np.allclose(shallow, 0.41**2, rtol=1e-12)  # the logarithm held at 1 below h = e k_s / 11, and when dry
+    times = [0.25, 0.5, 1.0]
+    fronts = [
+        [
+            front_over_ritter(p)
+            for p in mbr.solve(H0, BED, 0.0, times, x_gate=X_GATE, domain=(0.0, 3.5), roughness=k, n_cells=350)
+        ]
+        for k in (None, 0.001, 0.01)
+    ]
+    for free, smooth, rough in zip(*fronts):
+        assert free > smooth > rough
+    for law in fronts[1:]:
+        assert law[0] > law[1] > law[2]  # a length (k_s) in the friction: not self-similar, slower in time
+    with pytest.raises(ValueError, match="not both"):
+        mbr.solve(H0, BED, 0.0, [0.1], x_gate=X_GATE, domain=(0.0, 2.5), c_f=0.01, roughness=k_s)
 
 
 def test_the_sheet_is_at_coulomb_equilibrium_with_the_water_shear():

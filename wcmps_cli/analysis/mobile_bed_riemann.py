@@ -25,7 +25,10 @@ module's, and the statement is the one of issue 23:
       M = rho_w h_w + rho_m h_s,   P = g (rho_w h_w^2/2 + rho_w h_w h_s + rho_m h_s^2/2)
 
   (g M is the pressure on the bed; the friction term is optional: ``c_f = 0`` gives the
-  frictionless flow, which depends on x/t only, as the Riemann problem of F&C 2002 does)
+  frictionless flow, which depends on x/t only, as the Riemann problem of F&C 2002 does; C_f may
+  also be the rough-wall log law over the flow depth h = h_w + h_s, Keulegan's (1938)
+  C_f(h) = (kappa / max(ln(11 h / k_s), 1))^2, the bed-shear law of wcmps's mobile bed (docs/model.md
+  E2, E5), so that the reference resists the flow as the simulated bed does)
 - (4) the sheet at equilibrium: the water's shear rho_w C_f u^2 on the sheet equals the Coulomb
   strength of its immersed weight, (rho_s - rho_w) c_b g h_s tan(phi), so
 
@@ -54,6 +57,7 @@ follows from ``M u = rho_w h_w u + rho_m m u^3 / g`` (Cardano, one real root; fo
 the desingularised u = q/(rho_w h_w) of Kurganov & Petrova 2007).
 
 Public API: :class:`MobileBed` (the bed material), :func:`sheet_coefficient` (Eq. 4's m),
+:func:`log_law_friction` (the depth-dependent C_f),
 :func:`solve` (profiles at given times), :class:`Profile`, :func:`front`, :func:`scour_at`,
 :func:`surface_at`, and Ritter's fixed-bed solution :func:`ritter_depth` / :func:`ritter_front`
 for the checks.
@@ -66,6 +70,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
+
+from ..physics.bed_mobility import KARMAN
 
 G = 9.81  # default |g| [m/s^2]
 FRONT_THRESHOLD = 1e-3  # the front: where the flow depth h_w + h_s falls to this fraction of h0
@@ -243,11 +249,28 @@ def _rate(U: np.ndarray, ph: _Physics, dx: float) -> tuple[np.ndarray, float]:
     return rate, float(max(-SL.min(), SR.max()))
 
 
-def _friction(U: np.ndarray, ph: _Physics, c_f: float, dt: float) -> None:
-    """The bed friction -rho_w C_f u|u| of Eq. (3) over dt, implicitly: q <- q / (1 + dt rho_w C_f |u| / M)."""
+def log_law_friction(depth: np.ndarray, roughness: float) -> np.ndarray:
+    """C_f = tau_b / (rho_w u^2) = (kappa / max(ln(11 h / k_s), 1))^2 [-] of the rough-wall log law over the depth.
+
+    Keulegan (1938): u* = kappa u / ln(11 h / k_s) for the depth-averaged speed u over a bed of Nikuradse
+    roughness k_s [m] under a flow h [m] deep; the logarithm is held at 1 or more (h < e k_s / 11, where the
+    law has no meaning), as in wcmps's bed-shear law (physics/bed_mobility.py), so C_f <= kappa^2.
+    """
+    h = np.maximum(np.asarray(depth, float), 1e-300)
+    return (KARMAN / np.maximum(np.log(11.0 * h / roughness), 1.0)) ** 2
+
+
+def _friction(U: np.ndarray, ph: _Physics, c_f: float, roughness: float | None, dt: float) -> None:
+    """The bed friction -rho_w C_f u|u| of Eq. (3) over dt, implicitly: q <- q / (1 + dt rho_w C_f |u| / M).
+
+    C_f is ``c_f``, or the log law over the flow depth (:func:`log_law_friction`) where ``roughness`` is given.
+    """
     u = ph.velocity(U[0], U[2])
-    M = ph.column_mass(U[0], ph.sheet(u))
+    h_s = ph.sheet(u)
+    M = ph.column_mass(U[0], h_s)
     wet = M > _DRY
+    if roughness is not None:
+        c_f = log_law_friction(U[0] + h_s, roughness)
     U[2] = np.where(wet, U[2] / (1.0 + dt * ph.rho_w * c_f * np.abs(u) / np.where(wet, M, 1.0)), 0.0)
 
 
@@ -267,6 +290,7 @@ def solve(
     domain: tuple[float, float],
     reservoir_start: float | None = None,
     c_f: float = 0.0,
+    roughness: float | None = None,
     g: float = G,
     n_cells: int = 1000,
     cfl: float = 0.4,
@@ -277,12 +301,15 @@ def solve(
     ``reservoir_start`` (default: the left wall) and the dam at ``x_gate``, removed at once; the bed
     downstream is dry (saturated up to its top), everything at rest.  ``m``: Eq. (4)'s sheet
     coefficient (0: a fixed bed, the shallow-water equations, Ritter's problem); ``c_f``: the bed
-    friction of Eq. (3) (0: frictionless, self-similar until a wave meets a wall).  Returns one
+    friction of Eq. (3) (0: frictionless, self-similar until a wave meets a wall); ``roughness``: k_s [m] of
+    the log-law friction :func:`log_law_friction` instead of a constant ``c_f``.  Returns one
     :class:`Profile` per time, in increasing time.  Raises ValueError if the bed is scoured down to the
     floor (the model assumes a bed deep enough).
     """
     if h0 <= 0.0 or bed.thickness < 0.0 or m < 0.0 or c_f < 0.0 or n_cells < 4:
         raise ValueError("solve: h0 > 0, bed thickness >= 0, m >= 0, c_f >= 0 and n_cells >= 4 required")
+    if roughness is not None and (c_f > 0.0 or not roughness > 0.0):
+        raise ValueError("solve: give the friction as c_f or as the log law's roughness > 0, not both")
     x_lo, x_hi = domain
     start = x_lo if reservoir_start is None else reservoir_start
     if not x_lo <= start < x_gate < x_hi:
@@ -298,8 +325,8 @@ def solve(
             dt = min(cfl * dx / max(speed, 1e-12), target - t)
             U1 = U + dt * rate
             U = 0.5 * (U + U1 + dt * _rate(U1, ph, dx)[0])  # Heun (SSP-RK2)
-            if c_f > 0.0:
-                _friction(U, ph, c_f, dt)
+            if c_f > 0.0 or roughness is not None:
+                _friction(U, ph, c_f, roughness, dt)
             t += dt
         p = _profile(target, x, U, ph)
         if p.z_b.min() < 0.0:

@@ -118,6 +118,13 @@ class ErosionalDamBreakAnalysis(Strict):
         description="resist the reference flow by the bed shear rho_w C_f u|u| of each end (the band then changes "
         "in time); false: the frictionless, self-similar solution",
     )
+    reference_bed_shear_law: bool = Field(
+        True,
+        description="also score the run against the two-layer band resisted in its momentum by the bed's own "
+        "bed-shear law (erosion.bed_shear with the depth-averaged log law: C_f = (kappa / ln(11 h / k_s))^2 over "
+        "the flow depth h, k_s the bed's roughness), the metrics *_log_law_reference_*: the band the case's own "
+        "physics should reach, beside the frictionless one the experiment's self-similar wave is compared with",
+    )
     reference_cells: int = Field(
         500, ge=50, description="cells of the reference's finite-volume grid over the domain's length [-]"
     )

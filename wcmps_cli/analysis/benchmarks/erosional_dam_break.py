@@ -35,7 +35,11 @@ for the figures ``front_over_ritter``, ``scour_at_gate`` and ``surface_at_gate``
 over the same strips as the run's, the scour counting the sheet's grains as bed like the particle count
 does); ``scour_at_gate_static_bed_reference_lo/hi_m_t<T>`` (the lowering of the bed under the sheet);
 ``reference_sheet_coefficient_lo/hi``.  The band is left out with Ritter's front, and where the bed is
-not of one material with grains and a friction angle.
+not of one material with grains and a friction angle.  Where the bed has a bed-shear law over the flow
+depth (``erosion.bed_shear``, model E5) and ``analysis.reference_bed_shear_law`` (default), the same figures
+against the two-layer band resisted in its momentum by that law, with the bed's k_s
+(``<figure>_log_law_reference_lo/hi[_m]_t<T>``, ``<figure>_outside_log_law_reference[_m]_t<T>``): the band
+the case's own physics should reach, where the frictionless band is the experiment's self-similar wave.
 """
 
 from __future__ import annotations
@@ -69,6 +73,7 @@ from ..probe import Probe, phase_density
 # the metric groups a scene may leave without a reference
 RITTER, SCOUR, SURFACE = "front_*ritter*", "scour_at_gate_*", "surface_at_gate_*"
 REFERENCE = "*reference*"  # the band of the two-layer model (Fraccarollo & Capart 2002)
+LOG_LAW = "*log_law_reference*"  # the same band resisted by the bed's own bed-shear law
 
 
 def reservoir(case: Case) -> Column | None:
@@ -105,6 +110,18 @@ def mobile_bed(case: Case, thickness: float) -> tuple[two_layer.MobileBed | None
     return two_layer.MobileBed(thickness, mat.grain_density, mat.volume_fraction, phi, water), None
 
 
+def bed_shear_roughness(case: Case) -> tuple[float | None, str | None]:
+    """k_s [m] of the bed's depth-averaged bed-shear law (model E2, E5), or None and why the bed has no such law."""
+    names = sorted({b.material for _, b in blocks_of(case, "sediment")})
+    where = f"materials.{names[0]}.erosion" if len(names) == 1 else "the bed's erosion"
+    erosion = case.materials[names[0]].erosion if len(names) == 1 else None
+    if erosion is None or not erosion.bed_shear:
+        return None, f"the bed has no bed-shear law ({where}.bed_shear)"
+    if erosion.shear_velocity != "depth_averaged":
+        return None, f"{where}.shear_velocity is {erosion.shear_velocity}, not the log law over the flow depth"
+    return erosion.nikuradse_roughness, None
+
+
 @dataclass(frozen=True)
 class ReferenceBand:
     """The two-layer model at the two ends of the band: m (and the momentum's friction C_f) low and high."""
@@ -113,6 +130,7 @@ class ReferenceBand:
     c_f: tuple[float, float]  # bed friction in the momentum balance [-] (0, 0: frictionless)
     t: np.ndarray  # times since the release [s]
     ends: tuple[list[two_layer.Profile], list[two_layer.Profile]]  # the profiles of each end at t
+    roughness: float | None = None  # k_s [m] of the log-law friction in the momentum balance (then c_f is 0, 0)
 
     def at(self, t: float) -> tuple[two_layer.Profile, two_layer.Profile]:
         """The profiles of both ends at the band's time nearest t [s]."""
@@ -179,7 +197,7 @@ class ErosionalDamBreakProbe(Probe):
         self.sed_start: np.ndarray | None = None  # (n_sediment, 2) [m], in pid order
         self.ahead_disp = np.zeros(0)  # (n_sediment,) largest displacement while ahead of the water [m]
         self.reached = np.zeros(0, bool)  # the water's leading edge has come within AHEAD dl
-        self._band: ReferenceBand | None = None  # the two-layer model's band, computed when first asked for
+        self._bands: dict[bool, ReferenceBand] = {}  # the two-layer model's bands (key: log law), computed when asked
 
     @classmethod
     def scene_values(cls, case: Case) -> dict[str, SceneValue]:
@@ -250,6 +268,11 @@ class ErosionalDamBreakProbe(Probe):
                 "; ".join(model) + " (the two-layer model's dam break is that of water released on a dry, flat, "
                 "erodible bed of one material with grains, a volume fraction and a friction angle)",
             )
+        self.roughness = None
+        if not model and self.cfg.reference_bed_shear_law:
+            self.roughness, no_law = bed_shear_roughness(case)
+            if no_law:
+                self.skip(LOG_LAW, no_law + " (the band resisted by the bed's own law needs one)")
 
     def sample(self, t: float, s: ParticleState) -> None:
         water = s.kind == Kind.FLUID
@@ -379,19 +402,27 @@ class ErosionalDamBreakProbe(Probe):
         times = np.unique(np.concatenate([at_targets - self.t_release, grid]))
         return times[times > 0.0]
 
-    def reference(self) -> ReferenceBand | None:
-        """The two-layer model at both ends of the band, at :meth:`_reference_times` (None where it does not apply)."""
+    def reference(self, log_law: bool = False) -> ReferenceBand | None:
+        """The two-layer model at both ends of the band, at :meth:`_reference_times` (None where it does not apply).
+
+        ``log_law``: the band resisted in its momentum by the bed's own bed-shear law (the log law over the flow
+        depth with the bed's k_s) instead of ``analysis.reference_friction_in_momentum``'s choice.
+        """
         if not self.applies(REFERENCE) or len(self.rows) < 2:
+            return None
+        if log_law and (self.roughness is None or not self.applies(LOG_LAW)):
             return None
         times = self._reference_times()
         if times.size == 0:  # the dam has not opened yet
             return None
-        if self._band is not None and np.array_equal(self._band.t, times):
-            return self._band
+        band = self._bands.get(log_law)
+        if band is not None and np.array_equal(band.t, times):
+            return band
         cfg, bed = self.cfg, self.bed_model
         c_f = tuple(float(c) for c in cfg.reference_bed_friction)
         m = tuple(two_layer.sheet_coefficient(c, bed) for c in c_f)
-        resist = c_f if cfg.reference_friction_in_momentum else (0.0, 0.0)
+        resist = c_f if cfg.reference_friction_in_momentum and not log_law else (0.0, 0.0)
+        roughness = self.roughness if log_law else None
         res = reservoir(self.case)
         try:
             ends = tuple(
@@ -404,6 +435,7 @@ class ErosionalDamBreakProbe(Probe):
                     domain=(self.case.domain.lo[0], self.case.domain.hi[0]),
                     reservoir_start=res.block.lo[0],
                     c_f=ck,
+                    roughness=roughness,
                     g=self.g,
                     n_cells=cfg.reference_cells,
                 )
@@ -412,16 +444,26 @@ class ErosionalDamBreakProbe(Probe):
         except ValueError as exc:
             self.skip(REFERENCE, f"the two-layer model has no solution for the scene: {exc}")
             return None
-        self._band = ReferenceBand(m=m, c_f=resist, t=times, ends=ends)
-        return self._band
+        self._bands[log_law] = ReferenceBand(m=m, c_f=resist, t=times, ends=ends, roughness=roughness)
+        return self._bands[log_law]
 
     def reference_metrics(self, d: dict[str, np.ndarray]) -> dict[str, float]:
         """At each profile time: the band's edges of front/Ritter, scour and water level at the dam, and how far the
-        run lies outside it (0 inside; negative: below the band's low edge, positive: above its high edge)."""
+        run lies outside it (0 inside; negative: below the band's low edge, positive: above its high edge); the
+        same against the band resisted by the bed's own law (``*_log_law_reference_*``) where it applies."""
         band = self.reference()
         if band is None:
             return {}
         out = {"reference_sheet_coefficient_lo": band.m[0], "reference_sheet_coefficient_hi": band.m[1]}
+        out.update(self._band_metrics(d, band, ""))
+        law = self.reference(log_law=True)
+        if law is not None:
+            out.update(self._band_metrics(d, law, "log_law_"))
+        return out
+
+    def _band_metrics(self, d: dict[str, np.ndarray], band: ReferenceBand, which: str) -> dict[str, float]:
+        """The metrics of :meth:`reference_metrics` against one band; ``which`` is put before ``reference``."""
+        out: dict[str, float] = {}
         centre, half = self.gate_window()
         b0 = self.bed_thickness
         for target in self.cfg.profile_times:
@@ -449,9 +491,12 @@ class ErosionalDamBreakProbe(Probe):
             }
             for name, (sim, of, unit) in figures.items():
                 lo, hi = band.range(of, t_ref)
-                out[f"{name}_reference_lo_{unit}{tag}"], out[f"{name}_reference_hi_{unit}{tag}"] = lo, hi
+                ref = f"{name}_{which}reference"
+                out[f"{ref}_lo_{unit}{tag}"], out[f"{ref}_hi_{unit}{tag}"] = lo, hi
                 if sim is not None:
-                    out[f"{name}_outside_reference_{unit}{tag}"] = outside(sim, lo, hi)
+                    out[f"{name}_outside_{which}reference_{unit}{tag}"] = outside(sim, lo, hi)
+            if which:
+                continue  # the bed under the sheet: of the main band only
             lo, hi = band.range(lambda p: two_layer.scour_at(p, centre, b0, half, static_bed=True), t_ref)
             out[f"scour_at_gate_static_bed_reference_lo_m_{tag}"] = lo
             out[f"scour_at_gate_static_bed_reference_hi_m_{tag}"] = hi
@@ -527,6 +572,8 @@ class ErosionalDamBreakProbe(Probe):
 
     def _band_label(self, band: ReferenceBand) -> str:
         friction = "" if band.c_f == (0.0, 0.0) else f", C_f = {band.c_f[0]:g}-{band.c_f[1]:g} in momentum"
+        if band.roughness is not None:
+            friction = f", the bed's log law (k_s = {1e3 * band.roughness:.3g} mm) in momentum"
         return f"two-layer model, m = {band.m[0]:.3g} (solid) - {band.m[1]:.3g} (dashed){friction}"
 
     def draw_reference_profiles(self, ax, t: float) -> None:
@@ -555,6 +602,10 @@ class ErosionalDamBreakProbe(Probe):
         t = band.t + self.t_release
         fronts = [[two_layer.front(p, self.gate_x, self.h0) for p in end] for end in band.ends]
         ax.fill_between(t, *fronts, color="grey", alpha=0.35, lw=0, label=self._band_label(band) + ": front")
+        law = self.reference(log_law=True)
+        if law is not None:
+            fronts = [[two_layer.front(p, self.gate_x, self.h0) for p in end] for end in law.ends]
+            ax.fill_between(t, *fronts, color="olive", alpha=0.35, lw=0, label=self._band_label(law) + ": front")
         if scour:
             scours = [[10 * two_layer.scour_at(p, centre, self.bed_thickness, half) for p in end] for end in band.ends]
             ax.fill_between(t, *scours, color="red", alpha=0.25, lw=0, label="two-layer model: 10 x scour at gate")
