@@ -127,7 +127,10 @@ class Erosion(NamedTuple):
     theta_c: np.ndarray  # (n_phases,) critical Shields number [-]
     mobile_depth: np.ndarray  # (n_phases,) mobile layer thickness [m]; 0: sheet flow, 10 theta d
     rest_speed: np.ndarray  # (n_phases,) below it a grain outside the mobile layer rests [m/s]
+    drag: np.ndarray  # (n_phases,) int64: 1 where the moving grains feel the water's drag (E6)
+    phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
     rho_w: float  # density of the eroding water [kg/m^3]
+    nu_w: float  # its kinematic viscosity [m^2/s]
 
 
 class Walls(NamedTuple):
@@ -444,11 +447,11 @@ def _erosion_tables(mats, g: float) -> Erosion:
     fluids = [m for m in mats if m.kind == "fluid"]
     rho_w = fluids[0].density if fluids else 1000.0
     nu_w = fluids[0].rheology.viscosity / rho_w if fluids and isinstance(fluids[0].rheology, Newtonian) else 1e-6
-    cols = {k: [] for k in Erosion._fields if k != "rho_w"}
+    cols = {k: [] for k in Erosion._fields if k not in ("rho_w", "nu_w")}
     for m in mats:
         e = m.erosion
         if e is None:
-            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0)
+            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0, 0.0)
         else:
             d, rho_g = e.grain_diameter, m.grain_density
             theta_c = (
@@ -466,13 +469,15 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 theta_c,
                 0.0 if e.mobile_depth == "sheet_flow" else e.mobile_depth,
                 rest,
+                0 if e.drag == "none" else 1,
+                m.solid_fraction,
             )
         for k, val in zip(cols, row):
             cols[k].append(val)
     arrays = {k: np.array(v, dtype=np.float64) for k, v in cols.items()}
-    for k in ("erodes", "depth_law"):
+    for k in ("erodes", "depth_law", "drag"):
         arrays[k] = arrays[k].astype(np.int64)
-    return Erosion(**arrays, rho_w=float(rho_w))
+    return Erosion(**arrays, rho_w=float(rho_w), nu_w=float(nu_w))
 
 
 def asks_grain_share(m) -> bool:

@@ -87,6 +87,9 @@ class Workspace(NamedTuple):
     q_bulk: np.ndarray  # (n,) bulk viscous pressure q = -zeta div u* [Pa] (0 on boundary rows)
     acc_art: np.ndarray  # (n_material, 2) corrected artificial viscosity's acceleration [m/s^2] (CORRECTED, else 0)
     normal: np.ndarray  # (n, 2) interface normal of the phases (plan.smooth_interface, else 0 rows) [-]
+    # interphase drag (plan.interphase_drag): else empty
+    drag_rate: np.ndarray  # (n,) beta_j / n0 of each moving grain, 0 elsewhere [kg/(m^3 s)] (E6)
+    acc_drag: np.ndarray  # (n_material, 2) the drag's acceleration [m/s^2]
     # diagnostics carried over reallocations and checkpoints
     energy: np.ndarray  # float64[N_ENERGY] energy budget (codes.Energy) [J/m]
 
@@ -175,6 +178,8 @@ def allocate(
         q_bulk=np.zeros(n if bulk else 0),
         acc_art=np.zeros((state.n_material if plan.artificial_viscosity >= ArtificialViscosity.CORRECTED else 0, 2)),
         normal=np.zeros((n if plan.smooth_interface else 0, 2)),
+        drag_rate=np.zeros(n if plan.interphase_drag else 0),
+        acc_drag=np.zeros((state.n_material if plan.interphase_drag else 0, 2)),
         energy=np.zeros(N_ENERGY) if energy is None else energy,
     )
 
@@ -223,6 +228,8 @@ def bytes_per_particle(prm: Params, plan: StepPlan, capacity: int | None = None)
         extra += 16  # acc_art
     if plan.smooth_interface:
         extra += 16  # normal
+    if plan.interphase_drag:
+        extra += 24  # drag_rate, acc_drag
     return state + base + extra
 
 

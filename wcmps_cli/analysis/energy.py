@@ -12,7 +12,8 @@ slots :class:`~wcmps_cli.codes.Energy`); their sum is the change of the kinetic 
   the artificial viscosity), of which ``artificial_viscosity`` (its corrected form; the Laplacian form's is not
   separable), ``pressure`` (the EOS pressure and the bulk artificial viscosity), of which ``bulk_viscosity``,
   ``collisions``, ``bed_hold`` (grains stopped by the bed-mobility term), ``bed_shear`` (the bed-shear wall
-  function's share of ``viscous``: the work of tau_b on the water above the bed and on the surface grains, model E5);
+  function's share of ``viscous``: the work of tau_b on the water above the bed and on the surface grains, model E5),
+  ``interphase_drag`` (the drag's share of ``viscous``, between the water and the grains that move, model E6);
 - ``dissipated`` = gravity work - kinetic energy gained, ``closure`` = the budget's residual relative to it;
 - ``shares``: each term's part of ``dissipated``, and ``numerical``: the part of the terms that are not physics
   (artificial viscosity, pressure work with the bulk viscosity, collisions; the Laplacian artificial viscosity is
@@ -30,7 +31,7 @@ import numpy as np
 from ..codes import ArtificialViscosity, Energy
 
 COLUMNS = ("t", "kinetic", "potential_released", "gravity", "viscous", "artificial_viscosity", "pressure",
-           "bulk_viscosity", "collisions", "bed_hold", "bed_shear")  # fmt: skip
+           "bulk_viscosity", "collisions", "bed_hold", "bed_shear", "interphase_drag")  # fmt: skip
 TERMS = {  # column -> Energy slot
     "gravity": Energy.GRAVITY,
     "viscous": Energy.VISCOUS,
@@ -40,6 +41,7 @@ TERMS = {  # column -> Energy slot
     "collisions": Energy.COLLISION,
     "bed_hold": Energy.HOLD,
     "bed_shear": Energy.BED_SHEAR,
+    "interphase_drag": Energy.DRAG,
 }
 
 
@@ -89,7 +91,8 @@ class EnergyBudget:
         work = sum(last[k] for k in ("gravity", "viscous", "pressure", "collisions", "bed_hold"))
         dissipated = last["gravity"] - gained
         scale = max(abs(last["gravity"]), abs(dissipated), 1e-300)
-        parts = ("viscous", "artificial_viscosity", "pressure", "bulk_viscosity", "collisions", "bed_hold", "bed_shear")
+        parts = ("viscous", "artificial_viscosity", "pressure", "bulk_viscosity", "collisions", "bed_hold", "bed_shear",
+                 "interphase_drag")  # fmt: skip
         taken = {k: -last[k] for k in parts}
         shares = {k: v / dissipated for k, v in taken.items()} if dissipated > 0 else {}
         if shares:
@@ -144,8 +147,9 @@ def _plot(a: np.ndarray, path: Path, title: str) -> None:
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.plot(c["t"], c["gravity"], "k-", label="work of gravity")
     ax.plot(c["t"], c["kinetic"] - c["kinetic"][0], "k--", label="kinetic energy gained")
-    for k, style in (("viscous", "C0"), ("artificial_viscosity", "C5"), ("pressure", "C1"), ("bulk_viscosity", "C2"),
-                     ("collisions", "C3"), ("bed_hold", "C4"), ("bed_shear", "C6")):  # fmt: skip
+    styles = (("viscous", "C0"), ("artificial_viscosity", "C5"), ("pressure", "C1"), ("bulk_viscosity", "C2"),
+              ("collisions", "C3"), ("bed_hold", "C4"), ("bed_shear", "C6"), ("interphase_drag", "C7"))  # fmt: skip
+    for k, style in styles:
         if np.any(c[k] != 0.0):
             ax.plot(c["t"], -c[k], style, label=f"taken by {k.replace('_', ' ')}")
     ax.set_xlabel("t [s]")

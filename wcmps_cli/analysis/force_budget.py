@@ -17,7 +17,9 @@ exact for the sums that are linear in the pairs:
   (Fraccarollo & Capart at 5 mm, the water at 0.5 s: 50.8 N/m in the lines, 44.5 N/m over all neighbours);
 - viscous, per neighbour kind: the explicit direct (Eq. 21) or uniform term with the
   rheology's mu_eff (the implicit step's own force is the same operator at u*);
-- elastic, per neighbour kind (elastic materials, model S1): the MPS divergence of the stress.
+- elastic, per neighbour kind (elastic materials, model S1): the MPS divergence of the stress;
+- the interphase drag (model E6, with ``erosion.drag``), over all neighbours (a grain's drag rate is that of its
+  whole row).
 
 Each is summed as m_i a_i over the region [N per metre of width], and as its power m_i a_i . u_i [W/m]: where
 the region's kinetic energy goes, term by term and neighbour by neighbour (a term's power summed over every
@@ -73,6 +75,9 @@ def force_budget(sim, region: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
     def total(term_plan, wk, term):
         if term == "pressure":
             stepper.pressure_gradient_term(term_plan, s.p, s.x, s.kind, s.phase, n_mat, False, prm, wk)
+        elif term == "drag":
+            wk.acc[:] = 0.0
+            stepper.drag_term(s.x, s.v, s.kind, s.phase, n_mat, prm, wk)
         elif term == "viscous":
             stepper.viscous_term(
                 term_plan, s.v, s.x, s.stress, s.kind, s.phase, n_mat, n_press, sim.clock.dt, g.gx, g.gy, prm, wk
@@ -97,4 +102,6 @@ def force_budget(sim, region: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
     out["pressure", "all (plain)"] = total(plain, full, "pressure")
     shift = "p_min shift+corr." if plan.gradient_correction else "p_min shift"
     out["pressure", shift] = total(plan, full, "pressure") - out["pressure", "all (plain)"]
+    if plan.interphase_drag:
+        out["drag", "all"] = total(plan, full, "drag")
     return out

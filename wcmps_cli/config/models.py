@@ -174,6 +174,14 @@ class Erosion(Strict):
         description="apply that bed shear stress rho_w u*^2 between the lowest water particle and the surface grain "
         "of each strip (a wall function for the turbulent shear the resolved laminar water does not carry)",
     )
+    drag: Literal["none", "di_felice"] = Field(
+        "none",
+        description="interphase drag on the grains in suspension (above the bed surface) from the water around them "
+        "(model E6): "
+        "beta (u_w - u_s) per unit volume, beta of Di Felice (1994) with Dallavalle's C_D, between pairs of water and "
+        "grain particles by their kernel weights; none: the phases meet only through the pressure, the water's "
+        "viscosity and the collisions",
+    )
 
     @property
     def nikuradse_roughness(self) -> float:

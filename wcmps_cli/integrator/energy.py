@@ -56,6 +56,18 @@ def pair_shear_work(pair, shear, v, acc, gx, gy, dt, phase, rho0, dl):
 
 
 @njit(cache=True)
+def share_work(v, acc, part, gx, gy, dt, phase, rho0, dl, n_mat):
+    """The share of ``part``, a part of a_visc, in the prediction's work [J/m]: sum_i m_i u_mid,i . part_i dt with
+    u_mid = u + dt (a_visc + g)/2 as in :func:`prediction_work`; call before the velocities are committed."""
+    w = 0.0
+    for i in range(n_mat):
+        mx = v[i, 0] + 0.5 * dt * (acc[i, 0] + gx)
+        my = v[i, 1] + 0.5 * dt * (acc[i, 1] + gy)
+        w += rho0[phase[i]] * (mx * part[i, 0] + my * part[i, 1])
+    return w * dt * dl * dl
+
+
+@njit(cache=True)
 def increment_work(v, du, scale, phase, rho0, dl, n_mat):
     """sum_i m_i (u_i + du_i/2) . du_i with du = scale * ``du`` [J/m]; call before u += du."""
     w = 0.0

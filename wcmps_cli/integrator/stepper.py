@@ -74,6 +74,7 @@ from ..physics.elasticity import (
     viscous_and_elastic_acceleration,
 )
 from ..physics.eos import density_and_pressure, hydrostatic_surface_pressure
+from ..physics.interphase_drag import drag_acceleration, drag_rates
 from ..physics.multiphase import (
     bed_surface_water_pressure,
     buoyant_overburden,
@@ -98,7 +99,7 @@ from ..physics.rheology import (
 )
 from ..physics.shifting import apply_shift, shifting_displacement
 from ..physics.viscosity import viscous_acceleration_uniform
-from .energy import increment_work, kinetic_energy, pair_shear_work, prediction_work
+from .energy import increment_work, kinetic_energy, pair_shear_work, prediction_work, share_work
 from .implicit_viscosity import implicit_viscous_acceleration
 
 
@@ -157,10 +158,16 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if plan.erosion:
             if plan.bed_shear:  # the water's turbulent shear on the bed surface (E5)
                 add_bed_shear(wk.strip_pair, wk.strip_shear, prm.eos.rho0, phase, prm.lattice.dl, wk.acc)
+            if plan.interphase_drag:  # the water's drag on the grains that move (E6)
+                drag_term(x, v, kind, phase, n_mat, prm, wk)
             hold_rows(wk.held, wk.acc, -gx, -gy, n_mat)  # held grains: a_visc = -g, so u* = 0
             if plan.bed_shear:
                 wk.energy[Energy.BED_SHEAR] += pair_shear_work(
                     wk.strip_pair, wk.strip_shear, v, wk.acc, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl
+                )
+            if plan.interphase_drag:
+                wk.energy[Energy.DRAG] += share_work(
+                    v, wk.acc, wk.acc_drag, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat
                 )
         predict_positions(x, v, wk.acc, gx, gy, dt, n_mat, prm.grid.lo0, prm.grid.period, wk.x_pred)
         if plan.gate:
@@ -485,6 +492,21 @@ def viscous_term(plan, v, x, stress, kind, phase, n_mat, n_press, dt, gx, gy, pr
             lat.n0, lat.lam, lat.dim, visc.nu_corrected, wk.held, plan.erosion, wk.acc_art,
         )  # fmt: skip
         add_points(wk.acc_art, wk.acc, n_mat)
+
+
+@njit(cache=True, inline="always")
+def drag_term(x, v, kind, phase, n_mat, prm, wk):
+    """The water's drag on the grains that move (model E6), added into ``wk.acc`` and kept in ``wk.acc_drag``."""
+    lat, er = prm.lattice, prm.erosion
+    drag_rates(
+        x, v, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n0, prm.grid.period, prm.grid.lo0,
+        lat.dl, wk.strip_bed_top, er.drag, er.grain_d, er.phi, er.rho_w, er.nu_w, wk.drag_rate,
+    )  # fmt: skip
+    drag_acceleration(
+        x, v, kind, phase, prm.eos.rho0, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period,
+        wk.drag_rate, wk.acc_drag,
+    )  # fmt: skip
+    add_points(wk.acc_drag, wk.acc, n_mat)
 
 
 @njit(cache=True, inline="always")
