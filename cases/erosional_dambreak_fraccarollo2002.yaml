@@ -24,7 +24,9 @@
 #      50 s of stepping on 2 threads in session 10); resolution study: wcmps study ... --dl 0.01,0.005,0.0025 (16 s + 102 s + 12 min
 #      on 2 threads in a slow hour).
 # Reference: the two-layer (sheet-flow) model of Fraccarollo & Capart (2002), analysis/mobile_bed_riemann.py, as a
-# band over m (C_f 0.005-0.02): front/Ritter 0.54-0.63, scour at the gate 4.0-7.3 mm, surface 41.5-43.6 mm.
+# band over m (C_f 0.005-0.02): front/Ritter 0.54-0.63, scour at the gate 4.0-7.3 mm, surface 41.5-43.6 mm; and the
+# same model resisted by this bed's own bed-shear law (log law over the depth, k_s = 3 d; metrics *_log_law_reference_*):
+# front/Ritter 0.54-0.58 / 0.52-0.54 / 0.50-0.51 / 0.49 at 0.25-1 s, scour 3.3-7.1 mm (docs/validation.md 1.1, 5.6).
 # Known limit: with the smooth phase interface (numerics.phase_interface auto, session 10) the front at 1 s is 0.40 /
 # 0.39 of Ritter at dl = 1 cm / 5 mm (0.30 / 0.35 with the particle form), below the band (docs/numerics.md, "Where
 # the front's momentum goes").
