@@ -285,10 +285,14 @@ AUTO_ALPHA = {"laplacian": 0.02, "bulk": 0.02, "corrected": 0.05}
 
 
 def artificial_viscosity_alphas(case: Case) -> list[float]:
-    """alpha of the artificial viscosity alpha c0 dl of each material: ``numerics.artificial_viscosity`` with auto
-    resolved by the material's form [-]."""
+    """alpha of the artificial viscosity alpha c0 dl of each material: the material's ``artificial_viscosity`` if it
+    gives one, else ``numerics.artificial_viscosity`` with auto resolved by the material's form [-]."""
     alpha = case.numerics.artificial_viscosity
-    return [AUTO_ALPHA[f] if alpha == "auto" else float(alpha) for f in artificial_viscosity_forms(case)]
+    own = [m.artificial_viscosity for m in case.materials.values()]
+    return [
+        a if a is not None else AUTO_ALPHA[f] if alpha == "auto" else float(alpha)
+        for a, f in zip(own, artificial_viscosity_forms(case))
+    ]
 
 
 def artificial_viscosity_alpha(case: Case) -> float:

@@ -370,3 +370,20 @@ def test_phase_interface_auto_is_smooth_only_with_an_eroding_bed_and_the_damping
     water, bed = (list(load_case(EROSIONAL).materials).index(k) for k in ("water", "pvc_bed"))
     assert prm.viscosity.nu_art[water] > 0.0 and prm.viscosity.nu_art[bed] == 0.0
     assert prm.viscosity.nu_corrected[bed] > 0.0 and prm.viscosity.nu_corrected[water] == 0.0
+
+
+def test_a_material_may_set_its_own_artificial_viscosity():
+    """Materials.artificial_viscosity overrides numerics.artificial_viscosity for that material alone."""
+    own = "materials.pvc_bed.artificial_viscosity=0.0"
+    case = load_case(EROSIONAL, [own])
+    water, bed = (list(case.materials).index(k) for k in ("water", "pvc_bed"))
+    shipped = params.from_case(load_case(EROSIONAL)).viscosity
+    prm = params.from_case(case).viscosity
+    assert prm.nu_corrected[bed] == 0.0 and prm.nu_art[water] == shipped.nu_art[water] > 0.0
+    assert params.artificial_viscosity_alphas(case)[bed] == 0.0
+    assert params.artificial_viscosity_alphas(load_case(EROSIONAL, ["materials.pvc_bed.artificial_viscosity=0.01"]))[
+        bed
+    ] == pytest.approx(0.01)
+    assert plan_of(EROSIONAL, own).artificial_viscosity == ArtificialViscosity.MIXED  # the water keeps its own
+    with pytest.raises(Exception, match="artificial_viscosity"):
+        load_case(EROSIONAL, ["materials.pvc_bed.artificial_viscosity=2.0"])

@@ -218,6 +218,14 @@ class Material(Strict):
     erosion: Erosion | None = Field(
         None, description="a rigid bed eroded at its surface (Shields criterion, mobile layer); sediment under water"
     )
+    artificial_viscosity: float | None = Field(
+        None,
+        ge=0.0,
+        le=1.0,
+        description="alpha of this material's artificial viscosity alpha c0 dl [-], instead of "
+        "numerics.artificial_viscosity (e.g. 0 for an eroding bed, whose grains at rest are held by the bed-mobility "
+        "term rather than damped: docs/numerics.md)",
+    )
 
     @model_validator(mode="before")
     @classmethod
