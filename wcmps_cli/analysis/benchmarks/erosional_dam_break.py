@@ -442,7 +442,7 @@ class ErosionalDamBreakProbe(Probe):
                 for mk, ck in zip(m, resist)
             )
         except ValueError as exc:
-            self.skip(REFERENCE, f"the two-layer model has no solution for the scene: {exc}")
+            self.skip(LOG_LAW if log_law else REFERENCE, f"the two-layer model has no solution for the scene: {exc}")
             return None
         self._bands[log_law] = ReferenceBand(m=m, c_f=resist, t=times, ends=ends, roughness=roughness)
         return self._bands[log_law]
