@@ -333,6 +333,7 @@ def from_case(case: Case) -> Params:
     nu_corrected = np.where(np.array(forms) == "corrected", alpha_c0_dl, 0.0)
     nu_explicit_art = float(np.max(nu_art + nu_corrected))  # an explicit viscous term's limit
     nu_max = rest_viscosity_bound(rh, rho0, case.g_abs * (case.domain.hi[1] - case.domain.lo[1])) + nu_explicit_art
+    _check_drag_step(case.materials, num.cfl * dl / max(c0, float(shear_waves.max())))
     g = case.geometry.gate
     margin = layers * dl
     return Params(
@@ -482,6 +483,35 @@ def _erosion_tables(mats, g: float) -> Erosion:
     for k in ("erodes", "depth_law", "drag"):
         arrays[k] = arrays[k].astype(np.int64)
     return Erosion(**arrays, rho_w=float(rho_w), nu_w=float(nu_w))
+
+
+def _check_drag_step(materials: dict, dt: float) -> None:
+    """Refuse an interphase drag (model E6) that the explicit step cannot hold: its rate, at least Stokes' drag
+    beta_0 / rho (a grain alone in the water, the pair's two sides), must stay below 1/(2 dt) for the CFL step
+    dt [s] (fine grains: beta_0 ~ 1/d^2)."""
+    fluids = [m for m in materials.values() if m.kind == "fluid"]
+    if not fluids or not isinstance(fluids[0].rheology, Newtonian):
+        return
+    rho_w = fluids[0].density
+    nu_w = fluids[0].rheology.viscosity / rho_w
+    for name, m in materials.items():
+        e = m.erosion
+        if e is None or e.drag == "none":
+            continue
+        beta0 = stokes_drag(e.grain_diameter, m.solid_fraction, rho_w, nu_w)
+        rate = beta0 * (1.0 / m.density + 1.0 / rho_w)
+        if rate * dt > 0.5:
+            raise ValueError(
+                f"materials.{name}.erosion.drag: the drag on grains of d = {e.grain_diameter:g} m relaxes them in "
+                f"{1.0 / rate:.3g} s, less than two time steps of {dt:.3g} s: the explicit drag would be unstable "
+                "(coarser grains, a smaller numerics.dl or cfl, or drag: none)"
+            )
+
+
+def stokes_drag(d: float, phi: float, rho_w: float, nu_w: float) -> float:
+    """beta at zero slip [kg/(m^3 s)]: the Stokes limit of Di Felice's drag (model E6a), its smallest value."""
+    eps = 1.0 - phi
+    return 0.75 * rho_w * phi * eps ** (2.0 - 3.7) * 4.8**2 * nu_w / (eps * d * d)
 
 
 def asks_grain_share(m) -> bool:
