@@ -74,13 +74,17 @@ def test_erosional_dambreak_probe_writes_profiles_and_conserves_mass(tmp_path):
     # measured to the outer edge of the leading particle, so it may lead by at most dl/2
     assert m["front_minus_ritter_max_m"] <= 0.5 * case.numerics.dl
     assert m["front_m_t0.06"] > 0.0
-    # the two-layer model's band (Fraccarollo & Capart 2002) at each profile time, and how far the run lies outside it
-    for t, (name, unit) in itertools.product(
-        ("t0.03", "t0.06"), (("front_over_ritter", ""), ("scour_at_gate", "m_"), ("surface_at_gate", "m_"))
+    # the two-layer model's bands (Fraccarollo & Capart 2002), frictionless and resisted by the bed's own log law, at
+    # each profile time, and how far the run lies outside each
+    for t, (name, unit), which in itertools.product(
+        ("t0.03", "t0.06"),
+        (("front_over_ritter", ""), ("scour_at_gate", "m_"), ("surface_at_gate", "m_")),
+        ("", "log_law_"),
     ):
-        lo, hi = m[f"{name}_reference_lo_{unit}{t}"], m[f"{name}_reference_hi_{unit}{t}"]
+        lo, hi = m[f"{name}_{which}reference_lo_{unit}{t}"], m[f"{name}_{which}reference_hi_{unit}{t}"]
         sim = m[f"{name}_{unit}{t}"]
-        assert 0.0 < lo <= hi and m[f"{name}_outside_reference_{unit}{t}"] == pytest.approx(sim - np.clip(sim, lo, hi))
+        outside = m[f"{name}_outside_{which}reference_{unit}{t}"]
+        assert 0.0 < lo <= hi and outside == pytest.approx(sim - np.clip(sim, lo, hi))
     assert run.metrics_skipped == {}
     paths = run.probe.write(tmp_path)
     names = {p.name for p in paths}
