@@ -174,7 +174,7 @@ class Energy(IntEnum):
     #                 not separable from the rheology's)
     STEPS = 7  # steps accumulated
     BED_SHEAR = 8  # the bed-shear wall function's share of VISCOUS (E5: on the surface grains and the water above)
-    DRAG = 9  # the interphase drag's share of VISCOUS (E6: between the water and the grains that move)
+    DRAG = 9  # the interphase drag's share of VISCOUS (E6: between the water and the grains in suspension)
 
 
 N_ENERGY = 10

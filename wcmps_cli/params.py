@@ -22,6 +22,7 @@ from .geometry.scene import boundary_layers, read_particle_set
 from .operators.weights import divergence_constant, lattice_constants
 from .physics.bed_mobility import dimensionless_grain_size, van_rijn_critical_shields
 from .physics.elasticity import numerical_shear_modulus
+from .physics.interphase_drag import di_felice_drag
 from .physics.rheology import material_viscosity, mean_coefficients
 
 DIM = 2  # the lattice's dimension (2-D only: config.models refuses 3)
@@ -127,7 +128,7 @@ class Erosion(NamedTuple):
     theta_c: np.ndarray  # (n_phases,) critical Shields number [-]
     mobile_depth: np.ndarray  # (n_phases,) mobile layer thickness [m]; 0: sheet flow, 10 theta d
     rest_speed: np.ndarray  # (n_phases,) below it a grain outside the mobile layer rests [m/s]
-    drag: np.ndarray  # (n_phases,) int64: 1 where the moving grains feel the water's drag (E6)
+    drag: np.ndarray  # (n_phases,) int64: 1 where the grains in suspension feel the water's drag (E6)
     phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
     rho_w: float  # density of the eroding water [kg/m^3]
     nu_w: float  # its kinematic viscosity [m^2/s]
@@ -333,7 +334,8 @@ def from_case(case: Case) -> Params:
     nu_corrected = np.where(np.array(forms) == "corrected", alpha_c0_dl, 0.0)
     nu_explicit_art = float(np.max(nu_art + nu_corrected))  # an explicit viscous term's limit
     nu_max = rest_viscosity_bound(rh, rho0, case.g_abs * (case.domain.hi[1] - case.domain.lo[1])) + nu_explicit_art
-    _check_drag_step(case.materials, num.cfl * dl / max(c0, float(shear_waves.max())))
+    erosion = _erosion_tables(mats, case.g_abs)
+    _check_drag_step(list(case.materials), rho0, erosion, num.cfl * dl / max(c0, float(shear_waves.max())))
     g = case.geometry.gate
     margin = layers * dl
     return Params(
@@ -379,7 +381,7 @@ def from_case(case: Case) -> Params:
             grain_share=np.array([asks_grain_share(m) for m in mats], np.int64),
             hydrostatic_smoothing=num.effective_pressure_smoothing == "hydrostatic",
         ),
-        erosion=_erosion_tables(mats, case.g_abs),
+        erosion=erosion,
         walls=Walls(
             lo0=float(case.domain.lo[0]),
             lo1=float(case.domain.lo[1]),
@@ -485,33 +487,19 @@ def _erosion_tables(mats, g: float) -> Erosion:
     return Erosion(**arrays, rho_w=float(rho_w), nu_w=float(nu_w))
 
 
-def _check_drag_step(materials: dict, dt: float) -> None:
-    """Refuse an interphase drag (model E6) that the explicit step cannot hold: its rate, at least Stokes' drag
-    beta_0 / rho (a grain alone in the water, the pair's two sides), must stay below 1/(2 dt) for the CFL step
-    dt [s] (fine grains: beta_0 ~ 1/d^2)."""
-    fluids = [m for m in materials.values() if m.kind == "fluid"]
-    if not fluids or not isinstance(fluids[0].rheology, Newtonian):
-        return
-    rho_w = fluids[0].density
-    nu_w = fluids[0].rheology.viscosity / rho_w
-    for name, m in materials.items():
-        e = m.erosion
-        if e is None or e.drag == "none":
-            continue
-        beta0 = stokes_drag(e.grain_diameter, m.solid_fraction, rho_w, nu_w)
-        rate = beta0 * (1.0 / m.density + 1.0 / rho_w)
+def _check_drag_step(names: list[str], rho0: np.ndarray, er: Erosion, dt: float) -> None:
+    """Refuse an interphase drag (model E6) that the explicit step cannot hold for the CFL step dt [s]: the rate of
+    its drag at zero slip (Stokes' limit, which sets it for fine grains: beta ~ 1/d^2), beta_0 (1/rho_b + 1/rho_w)
+    for a grain alone in the water and the water around it, must stay below 1/(2 dt)."""
+    for k in np.flatnonzero(er.drag):
+        beta0 = di_felice_drag(0.0, er.grain_d[k], er.phi[k], er.rho_w, er.nu_w)
+        rate = beta0 * (1.0 / rho0[k] + 1.0 / er.rho_w)
         if rate * dt > 0.5:
             raise ValueError(
-                f"materials.{name}.erosion.drag: the drag on grains of d = {e.grain_diameter:g} m relaxes them in "
+                f"materials.{names[k]}.erosion.drag: the drag on grains of d = {er.grain_d[k]:g} m relaxes them in "
                 f"{1.0 / rate:.3g} s, less than two time steps of {dt:.3g} s: the explicit drag would be unstable "
                 "(coarser grains, a smaller numerics.dl or cfl, or drag: none)"
             )
-
-
-def stokes_drag(d: float, phi: float, rho_w: float, nu_w: float) -> float:
-    """beta at zero slip [kg/(m^3 s)]: the Stokes limit of Di Felice's drag (model E6a), its smallest value."""
-    eps = 1.0 - phi
-    return 0.75 * rho_w * phi * eps ** (2.0 - 3.7) * 4.8**2 * nu_w / (eps * d * d)
 
 
 def asks_grain_share(m) -> bool:

@@ -14,7 +14,7 @@ from wcmps_cli.config import load_case
 from wcmps_cli.geometry.primitives import lattice_block
 from wcmps_cli.integrator.plan import build_plan, describe
 from wcmps_cli.operators.weights import lattice_constants, weight_of_distances
-from wcmps_cli.params import from_case, stokes_drag
+from wcmps_cli.params import from_case
 from wcmps_cli.physics import interphase_drag as drag
 
 from ..helpers import EROSIONAL, neighbour_rows
@@ -111,7 +111,6 @@ def test_the_option_runs_the_term_and_reports_its_work():
 
 
 def test_a_drag_the_explicit_step_cannot_hold_is_refused_naming_the_field():
-    assert stokes_drag(D, PHI, RHO_W, NU_W) == pytest.approx(drag.di_felice_drag(0.0, D, PHI, RHO_W, NU_W), rel=1e-12)
     fine = ["materials.pvc_bed.erosion.drag=di_felice", "materials.pvc_bed.erosion.grain_diameter=2.0e-5"]
     with pytest.raises(ValueError, match=r"materials\.pvc_bed\.erosion\.drag: .* unstable"):
         from_case(load_case(EROSIONAL, fine))  # silt: Stokes' drag relaxes it in ~1e-5 s, under two steps

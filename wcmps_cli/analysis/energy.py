@@ -13,7 +13,7 @@ slots :class:`~wcmps_cli.codes.Energy`); their sum is the change of the kinetic 
   separable), ``pressure`` (the EOS pressure and the bulk artificial viscosity), of which ``bulk_viscosity``,
   ``collisions``, ``bed_hold`` (grains stopped by the bed-mobility term), ``bed_shear`` (the bed-shear wall
   function's share of ``viscous``: the work of tau_b on the water above the bed and on the surface grains, model E5),
-  ``interphase_drag`` (the drag's share of ``viscous``, between the water and the grains that move, model E6);
+  ``interphase_drag`` (the drag's share of ``viscous``, between the water and the grains in suspension, model E6);
 - ``dissipated`` = gravity work - kinetic energy gained, ``closure`` = the budget's residual relative to it;
 - ``shares``: each term's part of ``dissipated``, and ``numerical``: the part of the terms that are not physics
   (artificial viscosity, pressure work with the bulk viscosity, collisions; the Laplacian artificial viscosity is
@@ -30,8 +30,6 @@ import numpy as np
 
 from ..codes import ArtificialViscosity, Energy
 
-COLUMNS = ("t", "kinetic", "potential_released", "gravity", "viscous", "artificial_viscosity", "pressure",
-           "bulk_viscosity", "collisions", "bed_hold", "bed_shear", "interphase_drag")  # fmt: skip
 TERMS = {  # column -> Energy slot
     "gravity": Energy.GRAVITY,
     "viscous": Energy.VISCOUS,
@@ -43,6 +41,8 @@ TERMS = {  # column -> Energy slot
     "bed_shear": Energy.BED_SHEAR,
     "interphase_drag": Energy.DRAG,
 }
+COLUMNS = ("t", "kinetic", "potential_released", *TERMS)  # of a sample row (energy.csv)
+TAKEN = tuple(k for k in TERMS if k != "gravity")  # the terms that take energy from the flow (or give it)
 
 
 class EnergyBudget:
@@ -91,9 +91,7 @@ class EnergyBudget:
         work = sum(last[k] for k in ("gravity", "viscous", "pressure", "collisions", "bed_hold"))
         dissipated = last["gravity"] - gained
         scale = max(abs(last["gravity"]), abs(dissipated), 1e-300)
-        parts = ("viscous", "artificial_viscosity", "pressure", "bulk_viscosity", "collisions", "bed_hold", "bed_shear",
-                 "interphase_drag")  # fmt: skip
-        taken = {k: -last[k] for k in parts}
+        taken = {k: -last[k] for k in TAKEN}
         shares = {k: v / dissipated for k, v in taken.items()} if dissipated > 0 else {}
         if shares:
             numerical = taken["artificial_viscosity"] + taken["pressure"] + taken["collisions"]
@@ -103,7 +101,7 @@ class EnergyBudget:
             "potential_released": last["potential_released"],
             "kinetic": last["kinetic"],
             "kinetic_initial": self.ke0,
-            **{k: last[k] for k in parts},
+            **{k: last[k] for k in TAKEN},
             "dissipated": dissipated,
             "closure": (gained - work) / scale,
             "shares": shares,
@@ -147,9 +145,7 @@ def _plot(a: np.ndarray, path: Path, title: str) -> None:
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.plot(c["t"], c["gravity"], "k-", label="work of gravity")
     ax.plot(c["t"], c["kinetic"] - c["kinetic"][0], "k--", label="kinetic energy gained")
-    styles = (("viscous", "C0"), ("artificial_viscosity", "C5"), ("pressure", "C1"), ("bulk_viscosity", "C2"),
-              ("collisions", "C3"), ("bed_hold", "C4"), ("bed_shear", "C6"), ("interphase_drag", "C7"))  # fmt: skip
-    for k, style in styles:
+    for k, style in zip(TAKEN, ("C0", "C5", "C1", "C2", "C3", "C4", "C6", "C7")):
         if np.any(c[k] != 0.0):
             ax.plot(c["t"], -c[k], style, label=f"taken by {k.replace('_', ' ')}")
     ax.set_xlabel("t [s]")

@@ -177,10 +177,9 @@ class Erosion(Strict):
     drag: Literal["none", "di_felice"] = Field(
         "none",
         description="interphase drag on the grains in suspension (above the bed surface) from the water around them "
-        "(model E6): "
-        "beta (u_w - u_s) per unit volume, beta of Di Felice (1994) with Dallavalle's C_D, between pairs of water and "
-        "grain particles by their kernel weights; none: the phases meet only through the pressure, the water's "
-        "viscosity and the collisions",
+        "(model E6): beta (u_w - u_s) per unit volume, beta of Di Felice (1994) with Dallavalle's C_D, between pairs "
+        "of water and grain particles by their kernel weights; none: the phases meet only through the pressure, the "
+        "water's viscosity and the collisions",
     )
 
     @property

@@ -65,7 +65,7 @@ class StepPlan(NamedTuple):
     surface_pressure: bool = False  # free-surface particles carry the weight of the layer above them (M10)
     wall_pressure_from_material: bool = False  # wall rows' pressure from the material next to them (M11)
     gradient_correction: bool = False  # the pressure gradient corrected by the kernel's second moment (M12)
-    interphase_drag: bool = False  # the water drags the grains that move (E6)
+    interphase_drag: bool = False  # the water drags the grains in suspension (E6)
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -231,7 +231,10 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
         steps.append(("bed shear", "log-law tau_b between each strip's lowest water particle and surface grain (E5)"))
     if plan.interphase_drag:
         steps.append(
-            ("interphase drag", "Di Felice's beta (u_w - u_s) on the grains that move, between water-grain pairs (E6)")
+            (
+                "interphase drag",
+                "Di Felice's beta (u_w - u_s) on the grains in suspension, between water-grain pairs (E6)",
+            )
         )
     if plan.gate:
         steps.append(("gate", "lifted at its speed; removed once it clears the material"))

@@ -158,7 +158,7 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if plan.erosion:
             if plan.bed_shear:  # the water's turbulent shear on the bed surface (E5)
                 add_bed_shear(wk.strip_pair, wk.strip_shear, prm.eos.rho0, phase, prm.lattice.dl, wk.acc)
-            if plan.interphase_drag:  # the water's drag on the grains that move (E6)
+            if plan.interphase_drag:  # the water's drag on the grains in suspension (E6)
                 drag_term(x, v, kind, phase, n_mat, prm, wk)
             hold_rows(wk.held, wk.acc, -gx, -gy, n_mat)  # held grains: a_visc = -g, so u* = 0
             if plan.bed_shear:
@@ -496,7 +496,7 @@ def viscous_term(plan, v, x, stress, kind, phase, n_mat, n_press, dt, gx, gy, pr
 
 @njit(cache=True, inline="always")
 def drag_term(x, v, kind, phase, n_mat, prm, wk):
-    """The water's drag on the grains that move (model E6), added into ``wk.acc`` and kept in ``wk.acc_drag``."""
+    """The water's drag on the grains in suspension (model E6), added into ``wk.acc`` and kept in ``wk.acc_drag``."""
     lat, er = prm.lattice, prm.erosion
     drag_rates(
         x, v, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, lat.n0, prm.grid.period, prm.grid.lo0,

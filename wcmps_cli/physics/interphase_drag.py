@@ -1,4 +1,4 @@
-"""Interphase drag between the water and the moving grains of an eroding bed (model E6; ``Erosion.drag``).
+"""Interphase drag between the water and the suspended grains of an eroding bed (model E6; ``Erosion.drag``).
 
 In the one-velocity mixture of model section 6 a sediment particle (grains and their pore water) meets a water
 particle only through the pressure, the water's molecular viscosity (1e-3 Pa s, in the harmonic mean) and the
