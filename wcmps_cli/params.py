@@ -64,6 +64,7 @@ class Eos(NamedTuple):
     beta: float  # free surface where n* < beta n0 [-]
     clip: bool  # negative pressures set to zero
     rho0: np.ndarray  # (n_phases,) reference (bulk) density [kg/m^3]
+    surface_weight: np.ndarray  # (n_phases,) 1: its free-surface rows carry the layer above them (M10); 0: p = 0
     diffusion: float  # density diffusion delta h c0 2d/(lambda n0), h = re/2, of the continuity density (M9) [1/s]
 
 
@@ -301,6 +302,25 @@ def artificial_viscosity_alpha(case: Case) -> float:
     return max(artificial_viscosity_alphas(case))
 
 
+def surface_pressure_phases(case: Case) -> np.ndarray:
+    """(n_phases,) 1.0 for each material whose free-surface particles carry the weight of the layer above them
+    (model M10), 0.0 for p = 0 at their centres (Eq. 15): ``numerics.free_surface_pressure`` with ``auto`` resolved.
+
+    ``auto`` gives M10 to the Newtonian fluids when the density is the summation (M10 rewrites p from n*, which the
+    continuity density carries instead).  Measured (docs/numerics.md, "The surface layer's weight"): the tank at rest
+    0.0154 -> 0.0081 and the two-layer tank 0.0130 -> 0.0083 in pressure, with no more spurious speed; on the surface
+    of a granular heap the same weight kicks grains loose (largest displacement 6-9 dl, bound 1), so granular
+    materials keep p = 0.
+    """
+    mode = case.numerics.free_surface_pressure
+    mats = list(case.materials.values())
+    if mode == "auto":
+        on = [case.numerics.density == "summation" and isinstance(m.rheology, Newtonian) for m in mats]
+    else:
+        on = [mode == "hydrostatic"] * len(mats)
+    return np.array(on, dtype=np.float64)
+
+
 def from_case(case: Case) -> Params:
     """Derive every run constant from the case."""
     num = case.numerics
@@ -355,6 +375,7 @@ def from_case(case: Case) -> Params:
             beta=num.free_surface_beta,
             clip=num.clip_negative_pressure,
             rho0=rho0,
+            surface_weight=surface_pressure_phases(case),
             diffusion=num.density_diffusion * 0.5 * re * c0 * 2.0 * DIM / (lam * n0),  # delta h c0 2d/(lambda n0)
         ),
         forces=Forces(gx=float(case.gravity[0]), gy=float(case.gravity[1]), g_abs=case.g_abs, ramp=num.gravity_ramp),

@@ -78,11 +78,15 @@ def test_number_density_interior_equals_n0(lattice):
     np.testing.assert_allclose(p[interior], 0.0, atol=1e-6)  # n = n0: no compression, no pressure
 
 
+ONE = np.ones(1)  # every phase weighted (M10)
+
+
 def test_the_hydrostatic_surface_pressure_puts_p_0_half_a_spacing_above_the_top_row(lattice):
     """Model M10 on a resting column: every free-surface particle away from the side edges gets rho g (H - y), H the
     lattice's top + dl/2, the second row included where the threshold flags it (re = 3.1 and 4 dl), where the
-    p = 0 rule gives 0; with gravity along the surface the layer weighs nothing; interior rows are not written; a
-    particle with no neighbour (a drop) keeps p = 0."""
+    p = 0 rule gives 0; a particle flagged with n* between 0.94 and 0.97 n0 gets that weight in a share falling
+    linearly to 0 at 0.97 n0 (no jump where the flag switches); with gravity along the surface the layer weighs
+    nothing; interior rows are not written; a particle with no neighbour (a drop) keeps p = 0."""
     x, interior, nbr, cnt, re, kernel, n0, lam = lattice
     n = len(x)
     nd, p = np.zeros(n), np.zeros(n)
@@ -93,19 +97,49 @@ def test_the_hydrostatic_surface_pressure_puts_p_0_half_a_spacing_above_the_top_
     exact = 1000.0 * 9.81 * (top - x[:, 1])
     upper = surface & (x[:, 1] > top - 0.5 * (top - x[:, 1].min())) & (np.abs(x[:, 0] - 0.15) < 0.15 - re - DL)
     assert upper.sum() >= 20  # the top row, and the second where the threshold flags it
-    for gx, gy, expected in ((0.0, -9.81, exact), (9.81, 0.0, 0.0 * exact)):
+    share = np.minimum(1.0, (0.97 * n0 - nd) / (0.03 * n0))  # the whole weight from 0.94 n0 down, none at 0.97 n0
+    assert np.all(share[upper & (x[:, 1] > x[:, 1].max() - 0.1 * DL)] == 1.0)  # the top row has the whole of it
+    for gx, gy, expected in ((0.0, -9.81, share * exact), (9.81, 0.0, 0.0 * exact)):
         p = np.where(surface, -1.0, exact)
-        hydrostatic_surface_pressure(x, kind, phase, nbr, cnt, n, re, kernel, 0.0, n0, 0.97, DL, rho0, gx, gy, nd, p)
+        hydrostatic_surface_pressure(
+            x, kind, phase, nbr, cnt, n, re, kernel, 0.0, n0, 0.97, DL, rho0, ONE, gx, gy, nd, p
+        )  # fmt: skip
         np.testing.assert_allclose(p[upper], expected[upper], rtol=1e-9, atol=1e-9)
         np.testing.assert_array_equal(p[~surface], exact[~surface])
+    p = np.where(surface, -1.0, exact)
+    hydrostatic_surface_pressure(
+        x, kind, phase, nbr, cnt, n, re, kernel, 0.0, n0, 0.97, DL, rho0, np.zeros(1), 0.0, -9.81, nd, p
+    )  # fmt: skip
+    assert np.all(p[surface] == -1.0)  # a phase without the weight (a granular material under auto) is not written
 
     drop = np.array([[0.0, 0.0]])
     p1 = np.full(1, -1.0)
     hydrostatic_surface_pressure(
         drop, kind[:1], phase[:1], np.zeros((1, 4), np.int32), np.zeros(1, np.int32), 1, re, kernel, 0.0, n0, 0.97,
-        DL, rho0, 0.0, -9.81, np.zeros(1), p1,
+        DL, rho0, ONE, 0.0, -9.81, np.zeros(1), p1,
     )  # fmt: skip
     assert p1[0] == -1.0  # not written: no neighbour gives no normal (the EOS pass has set its p = 0)
+
+
+def test_the_hydrostatic_surface_pressure_ignores_the_scatter_of_the_top_row(lattice):
+    """Model M10: the top row's own neighbours, raised by up to 0.4 dl, are not a layer above it: a surface particle
+    whose highest neighbour is less than dl/2 above still carries rho g dl/2 (along its normal), not rho g (dl/2 +
+    the highest neighbour's height), which put the tank's top rows 10-20 Pa high."""
+    x, interior, nbr, cnt, re, kernel, n0, lam = lattice
+    n = len(x)
+    x = x.copy()
+    top_row = x[:, 1] > x[:, 1].max() - 0.1 * DL
+    rng = np.random.default_rng(3)
+    x[top_row, 1] += rng.uniform(0.0, 0.4 * DL, top_row.sum())
+    nb, cn = neighbour_rows(x, n, re)
+    nd, p = np.zeros(n), np.zeros(n)
+    kind, phase, rho0 = np.zeros(n, np.int8), np.zeros(n, np.int8), np.array([1000.0])
+    density_and_pressure(x, phase, nb, cn, n, re, kernel, 0.0, n0, rho0, 10.0, 0.97, True, nd, p)
+    inner = top_row & (nd < 0.97 * n0) & (np.abs(x[:, 0] - 0.15) < 0.15 - re - DL)
+    assert inner.sum() >= 10
+    hydrostatic_surface_pressure(x, kind, phase, nb, cn, n, re, kernel, 0.0, n0, 0.97, DL, rho0, ONE, 0.0, -9.81, nd, p)
+    assert np.all(p[inner] <= 1000.0 * 9.81 * 0.5 * DL * (1 + 1e-12))  # the normal tilts it below, never above
+    assert np.all(p[inner] > 0.9 * 1000.0 * 9.81 * 0.5 * DL)
 
 
 def test_the_wall_pressure_from_the_material_continues_its_hydrostatic_profile(lattice):

@@ -26,6 +26,9 @@ def test_hydrostatic_pressure_converges_and_stays_at_rest():
     coarse = run("hydrostatic_tank", "numerics.dl=0.01").metrics()
     fine = run("hydrostatic_tank", "numerics.dl=0.005").metrics()
     assert fine["pressure_l2_rel"] < coarse["pressure_l2_rel"] < 0.1
+    # Below 1 % at the shipped dl = 5 mm: with the surface rows carrying the layer above them (model M10, the default
+    # for a fluid), 0.008; with p = 0 on them, 0.0154 (docs/numerics.md, "The surface layer's weight").
+    assert fine["pressure_l2_rel"] < 0.01
     # Spurious motion well below the gravity-wave speed sqrt(gH) = 1.4 m/s.
     assert coarse["max_speed_over_sqrt_gH"] < 0.05
     assert fine["max_speed_over_sqrt_gH"] < 0.05

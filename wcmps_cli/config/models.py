@@ -512,11 +512,13 @@ class Numerics(Strict):
         "pressure next to them, each carried to the wall particle along the hydrostatic gradient (Adami, Hu & "
         "Adams 2012; docs/numerics.md, model M11); eos = from their own number density (Eq. 13, the paper)",
     )
-    free_surface_pressure: Literal["zero", "hydrostatic"] = Field(
-        "zero",
+    free_surface_pressure: Literal["auto", "zero", "hydrostatic"] = Field(
+        "auto",
         description="pressure of the free-surface particles (n* < beta n0): zero = p = 0 at their centres (the "
         "paper); hydrostatic = p = 0 on the surface itself, dl/2 beyond the outermost particles, and the weight "
-        "of the layer above each surface particle, rho g.nu h (docs/numerics.md, model M10)",
+        "of the layer above each surface particle, rho g.nu h (model M10); auto = hydrostatic for the particles of "
+        "Newtonian fluids with the summation density, zero for every other material (docs/numerics.md, 'The "
+        "surface layer's weight')",
     )
     effective_pressure_smoothing: Literal["kernel", "hydrostatic"] = Field(
         "kernel",

@@ -32,6 +32,7 @@ from ..params import (
     asks_grain_share,
     from_case,
     is_viscoplastic,
+    surface_pressure_phases,
 )
 from ..state import ParticleState
 
@@ -105,7 +106,7 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         and (num.phase_interface == "smooth" or (num.phase_interface == "auto" and bool(_eroding(mats)))),
         shifting=num.particle_shifting.enabled and any(m.rheology.model == "newtonian" for m in mats),
         continuity_density=num.density == "continuity",
-        surface_pressure=num.free_surface_pressure == "hydrostatic",
+        surface_pressure=bool(surface_pressure_phases(case).any()),
         wall_pressure_from_material=num.wall_pressure == "material",
         gradient_correction=gradient_correction(case),
         interphase_drag=any(m.erosion.drag != "none" for m in _eroding(mats)),

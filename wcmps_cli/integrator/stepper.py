@@ -603,7 +603,7 @@ def pressure_term(plan, x, v, kind, phase, n_mat, n_press, gx, gy, dt, reuse_sti
     if plan.surface_pressure:  # the free-surface rows, before the ghosts continue the wall rows
         hydrostatic_surface_pressure(
             x, kind, phase, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period, lat.n0, eos.beta,
-            lat.dl, eos.rho0, gx, gy, wk.nd, p,
+            lat.dl, eos.rho0, eos.surface_weight, gx, gy, wk.nd, p,
         )  # fmt: skip
     if plan.wall_pressure_from_material:
         wall_pressure_from_material(
