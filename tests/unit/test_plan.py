@@ -19,6 +19,7 @@ from wcmps_cli.codes import (
     WallVelocity,
 )
 from wcmps_cli.config import load_case
+from wcmps_cli.config.models import Newtonian
 from wcmps_cli.geometry.scene import build_scene
 from wcmps_cli.integrator.plan import StepPlan, as_codes, build_plan, describe
 from wcmps_cli.integrator.stepper import stable_dt
@@ -236,6 +237,21 @@ def test_the_gradient_correction_is_on_with_a_fluid_and_as_set():
     assert plan_of(WATER).gradient_correction and not plan_of(COLLAPSE, PAPER_BEADS).gradient_correction
     assert not plan_of(WATER, "numerics.gradient_correction=false").gradient_correction
     assert plan_of(COLLAPSE, PAPER_BEADS, "numerics.gradient_correction=true").gradient_correction
+
+
+def test_the_surface_layer_weight_goes_to_the_fluids_under_auto_and_as_set():
+    """Model M10: auto = on for a Newtonian fluid's phase with the summation density, off for a granular one and with
+    the continuity density; zero/hydrostatic for every phase; the plan runs the term where any phase has it."""
+    two_layer = load_case(TWO_LAYER)
+    water_phase = [isinstance(m.rheology, Newtonian) for m in two_layer.materials.values()]
+    assert params.surface_pressure_phases(two_layer).tolist() == [float(f) for f in water_phase]
+    assert 0 < sum(water_phase) < len(water_phase)  # one fluid, one sediment
+    hydro = load_case(TWO_LAYER, ["numerics.free_surface_pressure=hydrostatic"])
+    assert params.surface_pressure_phases(hydro).tolist() == [1.0, 1.0]
+    assert plan_of(WATER).surface_pressure and not plan_of(COLLAPSE, PAPER_BEADS).surface_pressure
+    assert not plan_of(WATER, "numerics.free_surface_pressure=zero").surface_pressure
+    assert not plan_of(WATER, "numerics.density=continuity").surface_pressure
+    assert plan_of(COLLAPSE, PAPER_BEADS, "numerics.free_surface_pressure=hydrostatic").surface_pressure
 
 
 def test_shifting_runs_only_for_a_newtonian_fluid_and_continuity_when_asked():
