@@ -20,7 +20,7 @@ from .codes import Kernel, Kind, Law, ViscosityMean, from_name
 from .config.models import Case, HerschelBulkley, MuI, Newtonian
 from .geometry.scene import boundary_layers, read_particle_set
 from .operators.weights import divergence_constant, lattice_constants
-from .physics.bed_mobility import dimensionless_grain_size, van_rijn_critical_shields
+from .physics.bed_mobility import SHEET_FLOW, dimensionless_grain_size, van_rijn_critical_shields
 from .physics.elasticity import numerical_shear_modulus
 from .physics.interphase_drag import di_felice_drag
 from .physics.rheology import material_viscosity, mean_coefficients
@@ -127,7 +127,8 @@ class Erosion(NamedTuple):
     roughness: np.ndarray  # (n_phases,) k_s [m]
     depth_law: np.ndarray  # (n_phases,) int64: 1 for the log law over the water depth (shear_velocity = depth_averaged)
     theta_c: np.ndarray  # (n_phases,) critical Shields number [-]
-    mobile_depth: np.ndarray  # (n_phases,) mobile layer thickness [m]; 0: sheet flow, 10 theta d
+    mobile_depth: np.ndarray  # (n_phases,) mobile layer thickness [m]; 0: sheet_coefficient theta d
+    sheet_coefficient: np.ndarray  # (n_phases,) delta / (theta d): 10 (sheet_flow) or 1 / (phi_s tan phi) (coulomb)
     rest_speed: np.ndarray  # (n_phases,) below it a grain outside the mobile layer rests [m/s]
     drag: np.ndarray  # (n_phases,) int64: 1 where the grains in suspension feel the water's drag (E6)
     phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
@@ -470,6 +471,18 @@ def _pore_density(mats) -> float:
     return float(next(m.pore_density for m in mats if m.kind == "sediment"))
 
 
+def sheet_coefficient(material) -> float:
+    """delta / (theta d) [-] of an eroding material's mobile layer (model E3): 10 for ``mobile_depth: sheet_flow``
+    (Sumer et al. 1996), 1 / (phi_s tan phi) for ``coulomb`` (the depth b at which the bed's Coulomb strength
+    tan phi (rho_g - rho_w) g phi_s b equals the bed shear stress theta (rho_g - rho_w) g d), 0 for a set depth."""
+    depth = material.erosion.mobile_depth
+    if depth == "sheet_flow":
+        return SHEET_FLOW
+    if depth == "coulomb":
+        return 1.0 / (material.solid_fraction * material.friction_coefficient)
+    return 0.0
+
+
 def _erosion_tables(mats, g: float) -> Erosion:
     """Per-phase erosion constants (:class:`Erosion`); phases without ``erosion`` get erodes = 0."""
     fluids = [m for m in mats if m.kind == "fluid"]
@@ -479,7 +492,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
     for m in mats:
         e = m.erosion
         if e is None:
-            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0, 0.0)
+            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0)
         else:
             d, rho_g = e.grain_diameter, m.grain_density
             theta_c = (
@@ -495,7 +508,8 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 e.nikuradse_roughness,
                 1 if e.shear_velocity == "depth_averaged" else 0,
                 theta_c,
-                0.0 if e.mobile_depth == "sheet_flow" else e.mobile_depth,
+                e.mobile_depth if isinstance(e.mobile_depth, float) else 0.0,
+                sheet_coefficient(m),
                 rest,
                 0 if e.drag == "none" else 1,
                 m.solid_fraction,

@@ -114,12 +114,15 @@ def test_a_grain_in_the_water_is_not_the_bed_surface():
     assert top == pytest.approx(5 * DL)
 
 
-def held_rows(x, v, kind, phase, theta, top, depth=0.0, rest=0.03, theta_c=0.043, dl=DL, held=None, stood=None):
+def held_rows(
+    x, v, kind, phase, theta, top, depth=0.0, rest=0.03, theta_c=0.043, dl=DL, held=None, stood=None, sheet=10.0
+):
     held = np.zeros(len(x), np.int8) if held is None else held
     stood = np.zeros(len(x), np.int8) if stood is None else stood
     bm.hold_resting_bed(
         x, v, kind, phase, len(x), 0.0, dl, np.array([1, 0]), np.array([0.0035, 1.0]), np.array([theta_c, np.inf]),
-        np.array([depth, 0.0]), np.array([rest, 0.0]), np.array([top]), np.array([theta]), held, stood,
+        np.array([depth, 0.0]), np.array([sheet, 0.0]), np.array([rest, 0.0]), np.array([top]), np.array([theta]),
+        held, stood,
     )  # fmt: skip
     return held
 
@@ -136,6 +139,34 @@ def test_only_the_mobile_layer_of_a_sheared_bed_is_free():
     # a fixed mobile depth
     held = held_rows(x, v, kind, phase, theta=1.0, top=8 * DL, depth=0.02)
     np.testing.assert_array_equal(held[:8], [1] * 6 + [0] * 2)
+
+
+def test_the_coulomb_mobile_layer_is_as_deep_as_the_bed_shear_can_shear():
+    """mobile_depth: coulomb, delta = theta d / (phi_s tan phi): the depth at which the Coulomb strength of the bed,
+    tan phi (rho_g - rho_w) g phi_s b, equals the bed shear theta (rho_g - rho_w) g d.  The shipped PVC bed (phi_s
+    0.58, 27 deg) gets delta / (theta d) = 3.38; at theta = 1.5 that is 1.77 cm, so the rows at depths 0.5 and 1.5
+    dl are free and the rest held (Sumer's 10 theta d, 5.25 cm, frees five); sheet_flow keeps 10."""
+    sheet = from_case(load_case(EROSIONAL)).erosion.sheet_coefficient
+    coulomb = from_case(load_case(EROSIONAL, ["materials.pvc_bed.erosion.mobile_depth=coulomb"]))
+    k = coulomb.erosion.erodes.tolist().index(1)
+    assert sheet[k] == 10.0
+    assert coulomb.erosion.sheet_coefficient[k] == pytest.approx(1.0 / (0.58 * math.tan(math.radians(27.0))))
+    x, v, kind, phase = column(8, [0.5 * DL], 0.8)
+    held = held_rows(x, v, kind, phase, theta=1.5, top=8 * DL, sheet=coulomb.erosion.sheet_coefficient[k])
+    np.testing.assert_array_equal(held[:8], [1] * 6 + [0] * 2)
+    np.testing.assert_array_equal(held_rows(x, v, kind, phase, theta=1.5, top=8 * DL)[:8], [1] * 3 + [0] * 5)
+
+
+def test_a_coulomb_mobile_layer_needs_a_friction():
+    with pytest.raises(CaseError, match="mobile_depth: coulomb needs the bed's friction"):
+        load_case(
+            EROSIONAL,
+            [
+                "materials.pvc_bed.erosion.mobile_depth=coulomb",
+                "materials.pvc_bed.rheology.yield_stress.friction_angle=0.0",
+                "materials.pvc_bed.rheology.yield_stress.cohesion=10.0",
+            ],
+        )
 
 
 def test_below_the_threshold_the_bed_rests_and_moving_grains_keep_moving_until_slow():

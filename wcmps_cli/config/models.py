@@ -158,10 +158,12 @@ class Erosion(Strict):
         "moves as a plug, so du is its depth-averaged speed); first_particle = u* = kappa du / ln(30 z / k_s) at "
         "the height z ~ dl/2 of the lowest water particle (its friction grows as dl falls; the earlier form)",
     )
-    mobile_depth: float | Literal["sheet_flow"] = Field(
+    mobile_depth: float | Literal["sheet_flow", "coulomb"] = Field(
         "sheet_flow",
         description="thickness of the mobile layer below the bed surface [m]; sheet_flow = 10 theta d "
-        "(Sumer et al. 1996), at least one particle spacing",
+        "(Sumer et al. 1996); coulomb = theta d / (phi_s tan phi), the depth at which the bed's Coulomb strength "
+        "tan phi (rho_g - rho_w) g phi_s b equals the bed shear stress (the sheet thickness of the Fraccarollo & "
+        "Capart 2002 two-layer model; needs the material's friction); at least one particle spacing",
     )
     rest_speed: float | Literal["auto"] = Field(
         "auto",
@@ -251,12 +253,26 @@ class Material(Strict):
     def _erosion_needs_grains(self):
         if self.erosion is not None and (self.kind != "sediment" or self.grain_density is None):
             raise ValueError("erosion: only for a sediment given by its grains (kind: sediment, grain_density)")
+        if self.erosion is not None and self.erosion.mobile_depth == "coulomb" and self.friction_coefficient is None:
+            raise ValueError(
+                "erosion.mobile_depth: coulomb needs the bed's friction (a yield_stress friction_angle, or mu(I))"
+            )
         return self
 
     @property
     def solid_fraction(self) -> float:
         """phi_s [-]: the grain volume fraction of a sediment, 0 for a material without grains."""
         return self.volume_fraction or 0.0
+
+    @property
+    def friction_coefficient(self) -> float | None:
+        """tan phi [-]: a Herschel-Bulkley yield stress's friction, mu_s of mu(I); None for a material without one."""
+        r = self.rheology
+        if isinstance(r, HerschelBulkley) and r.yield_stress.friction_angle > 0:
+            return math.tan(math.radians(r.yield_stress.friction_angle))
+        if isinstance(r, MuI):
+            return r.mu_s
+        return None
 
 
 # --------------------------------------------------------------------------- geometry

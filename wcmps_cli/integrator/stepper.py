@@ -287,8 +287,8 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
         wk.strip_order, wk.strip_bed_top, wk.strip_theta, wk.strip_pair, wk.strip_shear,
     )  # fmt: skip
     hold_resting_bed(
-        x, v, kind, phase, n_mat, g.lo0, lat.dl, er.erodes, er.grain_d, er.theta_c, er.mobile_depth, er.rest_speed,
-        wk.strip_bed_top, wk.strip_theta, wk.held, wk.stood,
+        x, v, kind, phase, n_mat, g.lo0, lat.dl, er.erodes, er.grain_d, er.theta_c, er.mobile_depth,
+        er.sheet_coefficient, er.rest_speed, wk.strip_bed_top, wk.strip_theta, wk.held, wk.stood,
     )  # fmt: skip
     still_rows(wk.stood, wk.kept, wk.nbr, wk.nbr_count, n_press, wk.still, wk.calm)
 
