@@ -5,7 +5,9 @@
 # Run: wcmps run cases/dambreak_obstacle.yaml   (dl = 10 mm: ~2,000 water particles, ~1 min on 2 cores)
 name: dambreak_obstacle
 description: Water column released against a square obstacle, with gauges
-domain: {lo: [0.0, 0.0], hi: [1.6, 0.8]}
+# The tank is 1.2 m high: the jet runs up the far wall above 0.8 m at t ~ 0.8-0.9 s, and with walls 0.8 m high
+# a particle went over the right wall and the run stopped on the escape guard (session 16; 1.2 m: nothing escapes).
+domain: {lo: [0.0, 0.0], hi: [1.6, 1.2]}
 materials:
   water:
     density: 1000.0

@@ -47,3 +47,13 @@ def test_dambreak_front_and_height_against_martin_moyce(coarse_dambreak):
     assert m["height_rms_martin_moyce"] < 0.05
     # Mass: no particle is lost or created.
     assert r.sim.state.counts()["fluid"] == r.sim.initial_counts["fluid"]
+
+
+def test_the_shipped_obstacle_scene_runs_to_its_end():
+    """The user scene of cases/dambreak_obstacle.yaml (2,000 water particles, about 30 s on one core) runs to its
+    end time with nothing escaping: its jet runs up the far wall above the column's height (session 16: with a
+    tank 0.8 m high a particle went over the wall at t ~ 0.8-0.9 s and the run stopped on the escape guard)."""
+    r = run("dambreak_obstacle")
+    assert r.sim.clock.t == pytest.approx(r.sim.case.numerics.end_time)
+    assert r.health.metrics()["escaped"] == 0
+
