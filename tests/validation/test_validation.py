@@ -56,4 +56,3 @@ def test_the_shipped_obstacle_scene_runs_to_its_end():
     r = run("dambreak_obstacle")
     assert r.sim.clock.t == pytest.approx(r.sim.case.numerics.end_time)
     assert r.health.metrics()["escaped"] == 0
-
