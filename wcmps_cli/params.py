@@ -127,8 +127,8 @@ class Erosion(NamedTuple):
     roughness: np.ndarray  # (n_phases,) k_s [m]
     depth_law: np.ndarray  # (n_phases,) int64: 1 for the log law over the water depth (shear_velocity = depth_averaged)
     theta_c: np.ndarray  # (n_phases,) critical Shields number [-]
-    mobile_depth: np.ndarray  # (n_phases,) mobile layer thickness [m]; 0: sheet_coefficient theta d
-    sheet_coefficient: np.ndarray  # (n_phases,) delta / (theta d): 10 (sheet_flow) or 1 / (phi_s tan phi) (coulomb)
+    mobile_depth: np.ndarray  # (n_phases,) set mobile layer thickness [m]; 0 where sheet_coefficient theta d sets it
+    sheet_coefficient: np.ndarray  # (n_phases,) delta / (theta d): 10 (sheet_flow), 1 / (phi_s tan phi) (coulomb), 0
     rest_speed: np.ndarray  # (n_phases,) below it a grain outside the mobile layer rests [m/s]
     drag: np.ndarray  # (n_phases,) int64: 1 where the grains in suspension feel the water's drag (E6)
     phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
@@ -479,7 +479,7 @@ def sheet_coefficient(material) -> float:
     if depth == "sheet_flow":
         return SHEET_FLOW
     if depth == "coulomb":
-        return 1.0 / (material.solid_fraction * material.friction_coefficient)
+        return 1.0 / (material.solid_fraction * math.tan(math.radians(material.friction_angle)))
     return 0.0
 
 
@@ -508,7 +508,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 e.nikuradse_roughness,
                 1 if e.shear_velocity == "depth_averaged" else 0,
                 theta_c,
-                e.mobile_depth if isinstance(e.mobile_depth, float) else 0.0,
+                0.0 if isinstance(e.mobile_depth, str) else float(e.mobile_depth),
                 sheet_coefficient(m),
                 rest,
                 0 if e.drag == "none" else 1,

@@ -88,7 +88,7 @@ class Workspace(NamedTuple):
     acc_art: np.ndarray  # (n_material, 2) corrected artificial viscosity's acceleration [m/s^2] (CORRECTED, else 0)
     normal: np.ndarray  # (n, 2) interface normal of the phases (plan.smooth_interface, else 0 rows) [-]
     # interphase drag (plan.interphase_drag): else empty
-    drag_rate: np.ndarray  # (n,) beta_j / n0 of each moving grain, 0 elsewhere [kg/(m^3 s)] (E6)
+    drag_rate: np.ndarray  # (n,) beta_j / n0 of each grain in suspension, 0 elsewhere [kg/(m^3 s)] (E6)
     acc_drag: np.ndarray  # (n_material, 2) the drag's acceleration [m/s^2]
     # diagnostics carried over reallocations and checkpoints
     energy: np.ndarray  # float64[N_ENERGY] energy budget (codes.Energy) [J/m]

@@ -136,8 +136,8 @@ def test_only_the_mobile_layer_of_a_sheared_bed_is_free():
     # a weak flow: the layer is at least one spacing (the surface row)
     held = held_rows(x, v, kind, phase, theta=0.05, top=8 * DL)
     np.testing.assert_array_equal(held[:8], [1] * 7 + [0])
-    # a fixed mobile depth
-    held = held_rows(x, v, kind, phase, theta=1.0, top=8 * DL, depth=0.02)
+    # a fixed mobile depth (its phase's sheet coefficient is 0, as params.sheet_coefficient gives it)
+    held = held_rows(x, v, kind, phase, theta=1.0, top=8 * DL, depth=0.02, sheet=0.0)
     np.testing.assert_array_equal(held[:8], [1] * 6 + [0] * 2)
 
 
@@ -150,6 +150,8 @@ def test_the_coulomb_mobile_layer_is_as_deep_as_the_bed_shear_can_shear():
     coulomb = from_case(load_case(EROSIONAL, ["materials.pvc_bed.erosion.mobile_depth=coulomb"]))
     k = coulomb.erosion.erodes.tolist().index(1)
     assert sheet[k] == 10.0
+    fixed = from_case(load_case(EROSIONAL, ["materials.pvc_bed.erosion.mobile_depth=0.02"])).erosion
+    assert (fixed.mobile_depth[k], fixed.sheet_coefficient[k]) == (0.02, 0.0)  # one of the two is 0
     assert coulomb.erosion.sheet_coefficient[k] == pytest.approx(1.0 / (0.58 * math.tan(math.radians(27.0))))
     x, v, kind, phase = column(8, [0.5 * DL], 0.8)
     held = held_rows(x, v, kind, phase, theta=1.5, top=8 * DL, sheet=coulomb.erosion.sheet_coefficient[k])

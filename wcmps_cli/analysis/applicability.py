@@ -21,10 +21,9 @@ was, so each benchmark probe
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-from ..config.models import Block, Case, HerschelBulkley, Material, MuI
+from ..config.models import Block, Case
 
 RTOL = 0.01  # a scene quantity is the reference's when within 1 % of it (lengths: or dl/2, whichever is larger)
 
@@ -92,16 +91,6 @@ def gravity_problem(case: Case) -> str | None:
     if gx == 0.0 and gy < 0.0:
         return None
     return f"gravity is [{gx:g}, {gy:g}] m/s^2, not vertical and downwards"
-
-
-def friction_angle(material: Material) -> float | None:
-    """The material's friction angle [deg]: a Herschel-Bulkley yield stress's, atan(mu_s) for mu(I); None if none."""
-    r = material.rheology
-    if isinstance(r, HerschelBulkley) and r.yield_stress.friction_angle > 0:
-        return r.yield_stress.friction_angle
-    if isinstance(r, MuI):
-        return math.degrees(math.atan(r.mu_s))
-    return None
 
 
 @dataclass(frozen=True)

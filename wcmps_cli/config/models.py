@@ -253,7 +253,7 @@ class Material(Strict):
     def _erosion_needs_grains(self):
         if self.erosion is not None and (self.kind != "sediment" or self.grain_density is None):
             raise ValueError("erosion: only for a sediment given by its grains (kind: sediment, grain_density)")
-        if self.erosion is not None and self.erosion.mobile_depth == "coulomb" and self.friction_coefficient is None:
+        if self.erosion is not None and self.erosion.mobile_depth == "coulomb" and self.friction_angle is None:
             raise ValueError(
                 "erosion.mobile_depth: coulomb needs the bed's friction (a yield_stress friction_angle, or mu(I))"
             )
@@ -265,13 +265,13 @@ class Material(Strict):
         return self.volume_fraction or 0.0
 
     @property
-    def friction_coefficient(self) -> float | None:
-        """tan phi [-]: a Herschel-Bulkley yield stress's friction, mu_s of mu(I); None for a material without one."""
+    def friction_angle(self) -> float | None:
+        """phi [deg]: a Herschel-Bulkley yield stress's friction angle, atan(mu_s) for mu(I); None if it has none."""
         r = self.rheology
         if isinstance(r, HerschelBulkley) and r.yield_stress.friction_angle > 0:
-            return math.tan(math.radians(r.yield_stress.friction_angle))
+            return r.yield_stress.friction_angle
         if isinstance(r, MuI):
-            return r.mu_s
+            return math.degrees(math.atan(r.mu_s))
         return None
 
 

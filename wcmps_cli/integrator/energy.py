@@ -14,13 +14,23 @@ from numba import njit
 
 
 @njit(cache=True)
+def share_work(v, acc, part, gx, gy, dt, phase, rho0, dl, n_mat):
+    """The share of ``part``, a part of a_visc, in the prediction's work [J/m]: sum_i m_i u_mid,i . part_i dt with
+    u_mid = u + dt (a_visc + g)/2, the prediction's own; call before the velocities are committed."""
+    w = 0.0
+    for i in range(n_mat):
+        mx = v[i, 0] + 0.5 * dt * (acc[i, 0] + gx)
+        my = v[i, 1] + 0.5 * dt * (acc[i, 1] + gy)
+        w += rho0[phase[i]] * (mx * part[i, 0] + my * part[i, 1])
+    return w * dt * dl * dl
+
+
+@njit(cache=True)
 def prediction_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat):
     """(W_gravity, W_viscous, W_artificial) of u* = u + dt (a_visc + g) [J/m]; call before the velocities are
     committed.  W_artificial is the share of ``acc_art``, a part of a_visc (0 when it is empty)."""
     wg = 0.0
     wv = 0.0
-    wa = 0.0
-    art = acc_art.shape[0] > 0
     for i in range(n_mat):
         dux = dt * (acc[i, 0] + gx)
         duy = dt * (acc[i, 1] + gy)
@@ -29,10 +39,9 @@ def prediction_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat):
         m = rho0[phase[i]]
         wg += m * (mx * gx + my * gy)
         wv += m * (mx * acc[i, 0] + my * acc[i, 1])
-        if art:
-            wa += m * (mx * acc_art[i, 0] + my * acc_art[i, 1])
     s = dt * dl * dl
-    return wg * s, wv * s, wa * s
+    wa = share_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat) if acc_art.shape[0] > 0 else 0.0
+    return wg * s, wv * s, wa
 
 
 @njit(cache=True)
@@ -53,18 +62,6 @@ def pair_shear_work(pair, shear, v, acc, gx, gy, dt, phase, rho0, dl):
             # m_i a_i = rho_i dl^2 (sign tau_b / (rho_i dl)) = sign tau_b dl
             w += sign * (mx * shear[s, 0] + my * shear[s, 1])
     return w * dt * dl
-
-
-@njit(cache=True)
-def share_work(v, acc, part, gx, gy, dt, phase, rho0, dl, n_mat):
-    """The share of ``part``, a part of a_visc, in the prediction's work [J/m]: sum_i m_i u_mid,i . part_i dt with
-    u_mid = u + dt (a_visc + g)/2 as in :func:`prediction_work`; call before the velocities are committed."""
-    w = 0.0
-    for i in range(n_mat):
-        mx = v[i, 0] + 0.5 * dt * (acc[i, 0] + gx)
-        my = v[i, 1] + 0.5 * dt * (acc[i, 1] + gy)
-        w += rho0[phase[i]] * (mx * part[i, 0] + my * part[i, 1])
-    return w * dt * dl * dl
 
 
 @njit(cache=True)

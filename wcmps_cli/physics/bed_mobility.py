@@ -141,19 +141,15 @@ def bed_shields_number(
         theta[s] = th
 
 
-# fmt: off
 @njit(cache=True, parallel=True)
-def hold_resting_bed(
-    x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c, mobile_depth, sheet_coefficient, rest_speed, top,
-    theta, held, stood,
-):
-    # fmt: on
+def hold_resting_bed(x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c, mobile_depth, sheet_coefficient,
+                     rest_speed, top, theta, held, stood):  # fmt: skip
     """Mark and stop the bed grains that rest (E3-E4): held[i] = 1 and u_i = 0, else held[i] = 0.
 
     A sediment particle of an eroding phase (erodes[k] = 1) at depth b = z_b - y_i > 0 below the bed
     surface of its strip is free in the mobile layer, theta > theta_c and b < max(delta, dl) with
-    delta = mobile_depth[k] [m] (or sheet_coefficient[k] theta d where mobile_depth[k] <= 0: 10 for sheet flow,
-    Sumer et al. 1996; 1 / (phi_s tan phi) for the Coulomb depth), and otherwise held once
+    delta = mobile_depth[k] + sheet_coefficient[k] theta d [m] (one of the two is 0: a set depth, or 10 for sheet
+    flow, Sumer et al. 1996, or 1 / (phi_s tan phi) for the Coulomb depth), and otherwise held once
     slower than rest_speed[k] [m/s].  Particles above the surface (b <= 0: in the water) are free.
     top, theta : (n_strips,) from :func:`bed_shields_number`; lo0 [m] strip origin; dl [m] strip width.
     stood : (n,) int8 out for i < n_mat: 1 for a grain held in this step and the last (held on entry), which has
@@ -173,7 +169,7 @@ def hold_resting_bed(
             continue
         th = theta[s]
         if th > theta_c[k]:
-            layer = mobile_depth[k] if mobile_depth[k] > 0.0 else sheet_coefficient[k] * th * grain_d[k]
+            layer = mobile_depth[k] + sheet_coefficient[k] * th * grain_d[k]
             if depth < max(layer, dl):
                 continue
         if v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] < rest_speed[k] * rest_speed[k]:

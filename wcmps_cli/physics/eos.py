@@ -89,6 +89,7 @@ def hydrostatic_surface_pressure(
     kind, phase : (n,);  rho0, weighted : (n_phases,) [kg/m^3], [-];  gx, gy : gravity [m/s^2];  nd : (n,) n* [-];
     p : (n,) pressure [Pa], written for the weighted surface rows i < n_mat.
     """
+    re2 = re * re
     for i in prange(n_mat):
         if nd[i] >= beta * n0 or weighted[phase[i]] == 0.0:
             continue
@@ -107,7 +108,6 @@ def hydrostatic_surface_pressure(
         nx /= norm
         ny /= norm
         rise = 0.0  # the height of the highest material neighbour within re above i, along -nu
-        re2 = re * re
         for k in range(nbr_count[i]):
             j = nbr[i, k]
             dx = pair_dx(x[j, 0], x[i, 0], period)

@@ -60,7 +60,6 @@ from ..applicability import (
     Column,
     SceneValue,
     blocks_of,
-    friction_angle,
     gravity_problem,
     label,
     length_tolerance,
@@ -99,7 +98,7 @@ def mobile_bed(case: Case, thickness: float) -> tuple[two_layer.MobileBed | None
         return None, f"the bed is made of {len(names)} materials ({', '.join(sorted(names))}), the model of one"
     name = names.pop()
     mat = case.materials[name]
-    phi = friction_angle(mat)
+    phi = mat.friction_angle
     water = phase_density(case, "fluid")
     if mat.grain_density is None or mat.volume_fraction is None:
         return None, f"materials.{name} gives no grain_density and volume_fraction (the sheet's concentration)"

@@ -27,7 +27,7 @@ from ...config.analysis import GranularCollapseAnalysis
 from ...config.models import Case
 from ...state import N_MATERIAL_KINDS, ParticleState
 from .. import references
-from ..applicability import SceneValue, find_column, friction_angle, length_tolerance, matches
+from ..applicability import SceneValue, find_column, length_tolerance, matches
 from ..metrics import STRAYS, kth_largest
 from ..plotting import pyplot, save_figure
 from ..probe import Probe
@@ -147,7 +147,7 @@ class GranularCollapseProbe(Probe):
     def _check_laws(self, case: Case) -> None:
         """Skip the laws that do not hold for this scene (its form, or its aspect ratio outside a law's range)."""
         col, problems = find_column(case)
-        if col is not None and friction_angle(case.materials[col.block.material]) is None:
+        if col is not None and case.materials[col.block.material].friction_angle is None:
             problems.append(f"the material of {col.where} has no friction angle")
         gate = case.geometry.gate
         face = self.x0 + self.li

@@ -34,7 +34,7 @@ from ...config.analysis import GranularHeapAnalysis
 from ...config.models import Case
 from ...params import material_height
 from ...state import N_MATERIAL_KINDS, ParticleState
-from ..applicability import RTOL, SceneValue, friction_angle, gravity_problem
+from ..applicability import RTOL, SceneValue, gravity_problem
 from ..metrics import relative_l2, strip_tops
 from ..probe import Probe
 
@@ -61,7 +61,7 @@ def surface_slope_deg(x: np.ndarray, dl: float, band: tuple[float, float]) -> fl
 def reference_angle(case: Case) -> float:
     """The material's angle [deg]: the friction angle of a Herschel-Bulkley material, atan(mu_s) for mu(I) (the first
     material that has one; NaN if none)."""
-    return next((phi for m in case.materials.values() if (phi := friction_angle(m)) is not None), float("nan"))
+    return next((phi for m in case.materials.values() if (phi := m.friction_angle) is not None), float("nan"))
 
 
 SLOPE, LITHOSTATIC = "slope_minus_friction_deg", "*_l2_rel"  # against phi; the stresses against the overburden
