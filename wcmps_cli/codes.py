@@ -180,6 +180,28 @@ class Energy(IntEnum):
 N_ENERGY = 10
 
 
+class Momentum(IntEnum):
+    """Slots of the float64[N_MOMENTUM, 2, 2] ``momentum`` array: the impulse of each sub-step on the fluid (index
+    Kind.FLUID) and the sediment (Kind.SEDIMENT) particles, (x, y) components, summed over the steps [N s per metre
+    of depth]: sum_i m_i du_i of the sub-step.  Summed over the slots that are not shares, a kind's impulses are
+    the change of its momentum (to round-off)."""
+
+    GRAVITY = 0  # body force, in the prediction
+    VISCOUS = 1  # the prediction's other forces on the free particles: rheology, elastic stress, wall friction,
+    #              artificial viscosity, bed shear, interphase drag
+    PRESSURE = 2  # the pressure correction (with the bulk artificial viscosity's force)
+    COLLISION = 3  # the collision term
+    HOLD = 4  # the bed-mobility term: grains stopped at the start of a step, and held grains kept still (their
+    #           weight and every other force on them; E4)
+    BED_SHEAR = 5  # the bed-shear wall function's share of VISCOUS (E5), on the free particles
+    DRAG = 6  # the interphase drag's share of VISCOUS (E6)
+
+
+N_MOMENTUM = 7
+N_MOMENTUM_VALUES = N_MOMENTUM * N_MATERIAL_KINDS * 2  # the momentum array's size
+MOMENTUM_SHARES = (Momentum.BED_SHEAR, Momentum.DRAG)  # parts of VISCOUS, not added to the change
+
+
 class CgStat(IntEnum):
     """Slots of the float64[4] ``cg_stats`` array of the implicit viscous step."""
 

@@ -26,6 +26,7 @@ from . import __version__
 from .analysis.energy import EnergyBudget
 from .analysis.gauges import GaugeSet
 from .analysis.health import HealthMonitor
+from .analysis.momentum import MomentumBudget
 from .analysis.probe import Probe
 from .analysis.registry import make_probe
 from .config.models import Case
@@ -61,20 +62,23 @@ class Run:
             self.notes += type(self.probe).analysis_conflicts(self.case)
         self.health = HealthMonitor(self.sim)
         self.energy = EnergyBudget(self.sim)
+        self.momentum = MomentumBudget(self.sim)
         self.gauges = GaugeSet(self.case)
         stored = checkpoint.probe_state if checkpoint is not None else {}
         if stored:
             self.health.load_state_dict(stored)
             self.energy.load_state_dict(stored)
+            self.momentum.load_state_dict(stored)
             self.gauges.load_state_dict(stored)
         interval = self.case.output.sample_interval
         if self.probe is not None:
             if stored:
-                mine = (HealthMonitor.PREFIX, EnergyBudget.PREFIX, GaugeSet.PREFIX)
+                mine = (HealthMonitor.PREFIX, EnergyBudget.PREFIX, MomentumBudget.PREFIX, GaugeSet.PREFIX)
                 self.probe.load_state_dict({k: a for k, a in stored.items() if not k.startswith(mine)})
             self.sim.add_schedule("sample", interval, self._sample)
         self.sim.add_schedule("health", interval, self.health.sample)
         self.sim.add_schedule("energy", interval, self.energy.sample)
+        self.sim.add_schedule("momentum", interval, self.momentum.sample)
         if self.gauges:
             self.sim.add_schedule("gauges", interval, self.gauges.sample)
 
@@ -102,6 +106,7 @@ class Run:
             **(self.probe.state_dict() if self.probe is not None else {}),
             **self.health.state_dict(),
             **self.energy.state_dict(),
+            **self.momentum.state_dict(),
             **(self.gauges.state_dict() if self.gauges else {}),
         }
         return Checkpoint.of(self.sim.snapshot(), arrays)
@@ -115,6 +120,7 @@ class Run:
             "metrics_skipped": self.metrics_skipped,
             "health": self.health.metrics(),
             "energy": self.energy.metrics(),
+            "momentum": self.momentum.metrics(),
         }
 
 
@@ -212,6 +218,7 @@ def _finish(run: Run, folder: RunFolder, status: str, diagnosis: str | None) -> 
     outputs = run.probe.write(folder.root) if run.probe is not None else []
     outputs += run.gauges.write(folder.root)
     outputs += run.energy.write(folder.root)
+    outputs += run.momentum.write(folder.root)
     if outputs:
         summary["outputs"] = [str(p) for p in outputs]
     folder.write_summary(summary)

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import params as params_mod
 from . import workspace
-from .codes import N_ENERGY, CgStat, DtStat, Info, Kind, Status, ViscousTerm
+from .codes import N_ENERGY, N_MOMENTUM_VALUES, CgStat, DtStat, Info, Kind, Status, ViscousTerm
 from .config.models import Case
 from .geometry.scene import build_scene, estimate_counts
 from .integrator.plan import StepPlan, as_codes, build_plan, describe
@@ -163,6 +163,7 @@ class Snapshot:
     dt_stats: tuple[float, ...] = (0.0, 0.0, 0.0)  # codes.DtStat: so a continued run reports the whole run's
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # codes.CgStat
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # codes.Energy
+    momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # codes.Momentum, the (N_MOMENTUM, 2, 2) array flat
 
 
 class Simulation:
@@ -209,6 +210,7 @@ class Simulation:
         sim.wk.dt_stats[:] = snap.dt_stats
         sim.wk.cg_stats[:] = snap.cg_stats
         sim.wk.energy[:] = snap.energy
+        sim.wk.momentum.flat[:] = snap.momentum
         sim._cg_unconverged = int(snap.cg_stats[CgStat.UNCONVERGED])
         return sim
 
@@ -230,6 +232,7 @@ class Simulation:
             dt_stats=tuple(self.wk.dt_stats.tolist()),
             cg_stats=tuple(self.wk.cg_stats.tolist()),
             energy=tuple(self.wk.energy.tolist()),
+            momentum=tuple(self.wk.momentum.ravel().tolist()),
         )
 
     def _compile(self) -> float:
@@ -352,6 +355,7 @@ class Simulation:
             dt_stats=self.wk.dt_stats,
             cg_stats=self.wk.cg_stats,
             energy=self.wk.energy,
+            momentum=self.wk.momentum,
         )
         self.wk.builds[0] = builds  # the count of neighbour builds goes on (a step reuses sums only within a call)
 

@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .codes import N_ENERGY, ArtificialViscosity, ViscousTerm, WallVelocity
+from .codes import N_ENERGY, N_MATERIAL_KINDS, N_MOMENTUM, ArtificialViscosity, ViscousTerm, WallVelocity
 from .integrator.plan import StepPlan
 from .params import Params
 from .physics.bed_mobility import stood_still_boundary
@@ -92,6 +92,8 @@ class Workspace(NamedTuple):
     acc_drag: np.ndarray  # (n_material, 2) the drag's acceleration [m/s^2]
     # diagnostics carried over reallocations and checkpoints
     energy: np.ndarray  # float64[N_ENERGY] energy budget (codes.Energy) [J/m]
+    momentum: np.ndarray  # float64[N_MOMENTUM, 2, 2] momentum budget (codes.Momentum) [N s/m]
+    momentum_scratch: np.ndarray  # float64[2, 2] the material's momentum by kind, within a step [kg m/s per m]
 
 
 def neighbour_capacity(prm: Params) -> int:
@@ -108,9 +110,10 @@ def allocate(
     dt_stats: np.ndarray | None = None,
     cg_stats: np.ndarray | None = None,
     energy: np.ndarray | None = None,
+    momentum: np.ndarray | None = None,
 ) -> Workspace:
-    """Buffers for ``state`` under ``plan``; ``dt_stats``, ``cg_stats`` and ``energy`` carry the statistics over a
-    reallocation.
+    """Buffers for ``state`` under ``plan``; ``dt_stats``, ``cg_stats``, ``energy`` and ``momentum`` carry the
+    statistics over a reallocation.
 
     The neighbour rows are marked for a rebuild at the first step.
     """
@@ -181,6 +184,8 @@ def allocate(
         drag_rate=np.zeros(n if plan.interphase_drag else 0),
         acc_drag=np.zeros((state.n_material if plan.interphase_drag else 0, 2)),
         energy=np.zeros(N_ENERGY) if energy is None else energy,
+        momentum=np.zeros((N_MOMENTUM, N_MATERIAL_KINDS, 2)) if momentum is None else momentum,
+        momentum_scratch=np.zeros((N_MATERIAL_KINDS, 2)),
     )
 
 

@@ -26,7 +26,7 @@ def test_simulation_knows_no_probe_or_output(coarse_dambreak):
     assert sim.schedules == [] and sim.wall_schedules == []
     run = Run(coarse_dambreak)
     # the run attaches the probe, the health monitor and the energy budget
-    assert [s.name for s in run.sim.schedules] == ["sample", "health", "energy"]
+    assert [s.name for s in run.sim.schedules] == ["sample", "health", "energy", "momentum"]
 
 
 def test_run_needs_a_case_or_a_checkpoint():
@@ -56,7 +56,7 @@ def test_summary_carries_the_step_plan(path, overrides):
 
 def test_case_without_analysis_has_no_probe_but_health(coarse_dambreak):
     run = Run(coarse_dambreak.model_copy(update={"analysis": None}))
-    assert run.probe is None and [s.name for s in run.sim.schedules] == ["health", "energy"]
+    assert run.probe is None and [s.name for s in run.sim.schedules] == ["health", "energy", "momentum"]
     run.run(until=0.004)
     s = run.summary()
     assert s["metrics"] == {} and s["health"]["escaped"] == 0 and len(run.health.rows) == 3  # t = 0, 2, 4 ms

@@ -140,3 +140,28 @@ def test_sub_step_works_add_up_to_the_kinetic_energy_change():
     assert kinetic_energy(v1 + dt * acc, phase, rho0, dl, n) - kinetic_energy(v1, phase, rho0, dl, n) == (
         pytest.approx(w, rel=1e-12)
     )
+
+
+def test_the_impulse_kernels_split_by_kind_and_leave_held_grains_to_the_hold():
+    """add_prediction_impulse: gravity and a_visc per kind, a held grain's a_visc (= -g) into HOLD;
+    add_pair_shear_impulse: -tau dl dt on the water, +tau dl dt on a free grain, nothing on a held one."""
+    from wcmps_cli.codes import Momentum
+    from wcmps_cli.integrator.energy import add_pair_shear_impulse, add_prediction_impulse
+
+    kind = np.array([0, 1, 1])
+    phase = np.array([0, 1, 1])
+    rho0 = np.array([1000.0, 2000.0])
+    dl, dt, gy = 0.01, 1e-3, -9.81
+    held = np.array([0, 0, 1], np.int8)
+    acc = np.array([[1.0, 0.0], [2.0, 0.5], [0.0, -gy]])
+    mom = np.zeros((7, 2, 2))
+    add_prediction_impulse(mom, acc, 0.0, gy, dt, kind, phase, rho0, dl, 3, held, True)
+    m = rho0[phase] * dl * dl * dt
+    assert mom[Momentum.GRAVITY, 1, 1] == pytest.approx(2 * m[1] * gy)
+    assert mom[Momentum.VISCOUS, 0, 0] == pytest.approx(m[0]) and mom[Momentum.VISCOUS, 1, 0] == pytest.approx(2 * m[1])
+    assert mom[Momentum.HOLD, 1, 1] == pytest.approx(-m[2] * gy)  # the held grain's weight
+    pair = np.array([[0, 1], [0, 2]])
+    shear = np.array([[3.0, 0.0], [5.0, 0.0]])
+    add_pair_shear_impulse(mom, pair, shear, kind, held, dt, dl)
+    assert mom[Momentum.BED_SHEAR, 0, 0] == pytest.approx(-8.0 * dt * dl)
+    assert mom[Momentum.BED_SHEAR, 1, 0] == pytest.approx(3.0 * dt * dl)  # the held grain's 5 Pa is not counted

@@ -115,7 +115,7 @@ class EnergyBudget:
         if not len(a):
             return []
         csv = folder / "energy.csv"
-        np.savetxt(csv, a, delimiter=",", header=",".join(COLUMNS) + "  [s, J/m]", comments="")
+        np.savetxt(csv, a, delimiter=",", header=",".join(COLUMNS) + "  [s; J/m]", comments="")
         png = folder / "energy.png"
         _plot(a, png, self.sim.case.name)
         return [csv, png]

@@ -1,4 +1,5 @@
-"""The energy budget of a step: the work of each sub-step on the material particles (codes.Energy).
+"""The energy and momentum budgets of a step: the work and the impulse of each sub-step on the material particles
+(codes.Energy, codes.Momentum).
 
 In the fractional step (model section 7) each term changes the velocities in a sub-step of its own, so the
 kinetic energy's change over a step splits exactly into one part per sub-step: sum_i m_i u_mid,i . du_i, with du_i
@@ -6,11 +7,20 @@ the sub-step's velocity change and u_mid,i the mean of the velocities before and
 these are the work of gravity, of the viscous (and elastic) term, of the pressure correction, of the collisions and
 of the bed-mobility stops; the kinetic energy of the run is their sum (to round-off).  Masses are per unit depth,
 m_i = rho0[phase_i] dl^2 [kg/m], so the budget is in J/m.
+
+The momentum budget splits the same way, without the mid-point: sum_i m_i du_i of each sub-step, for the fluid and
+the sediment particles apart [N s/m].  Between two particles of one kind a pair force that is antisymmetric (the
+viscous pairs, the collisions) adds nothing to that kind's impulse, so what a kind's slot holds is what the other
+kind, the walls, the held bed and gravity gave it, plus what its own pressure gradient does not conserve (the MPS
+gradient with Koshizuka's p_min is not a sum of antisymmetric pairs).
 """
 
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
+
+from ..codes import Momentum
 
 
 @njit(cache=True)
@@ -82,3 +92,82 @@ def kinetic_energy(v, phase, rho0, dl, n_mat):
     for i in range(n_mat):
         e += rho0[phase[i]] * (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
     return 0.5 * e * dl * dl
+
+
+@njit(cache=True)
+def add_impulse(mom, term, du, scale, kind, phase, rho0, dl, n_mat):
+    """mom[term, k] += sum_i m_i scale du_i over the material particles i of kind k (Kind.FLUID 0, SEDIMENT 1)
+    [N s/m]; du : (n, 2) the sub-step's velocity change over ``scale`` (an acceleration with scale = dt)."""
+    fx = 0.0
+    fy = 0.0
+    sx = 0.0
+    sy = 0.0
+    for i in range(n_mat):
+        m = rho0[phase[i]]
+        if kind[i] == 0:
+            fx += m * du[i, 0]
+            fy += m * du[i, 1]
+        else:
+            sx += m * du[i, 0]
+            sy += m * du[i, 1]
+    c = scale * dl * dl
+    mom[term, 0, 0] += c * fx
+    mom[term, 0, 1] += c * fy
+    mom[term, 1, 0] += c * sx
+    mom[term, 1, 1] += c * sy
+
+
+@njit(cache=True)
+def add_prediction_impulse(mom, acc, gx, gy, dt, kind, phase, rho0, dl, n_mat, held, erosion):
+    """The prediction u* = u + dt (a_visc + g): gravity's impulse into mom[GRAVITY], a_visc's into mom[VISCOUS], and,
+    for the held grains (E4, ``erosion``), their a_visc (which cancels their weight and everything else) into
+    mom[HOLD] [N s/m]."""
+    mass = np.zeros(2)  # by kind, / (dl^2 dt)
+    visc = np.zeros((2, 2))
+    hold = np.zeros(2)  # the sediment's only
+    for i in range(n_mat):
+        k = kind[i]
+        m = rho0[phase[i]]
+        mass[k] += m
+        if erosion and held[i]:
+            hold[0] += m * acc[i, 0]
+            hold[1] += m * acc[i, 1]
+        else:
+            visc[k, 0] += m * acc[i, 0]
+            visc[k, 1] += m * acc[i, 1]
+    c = dt * dl * dl
+    for k in range(2):
+        mom[Momentum.GRAVITY, k, 0] += c * mass[k] * gx
+        mom[Momentum.GRAVITY, k, 1] += c * mass[k] * gy
+        mom[Momentum.VISCOUS, k, 0] += c * visc[k, 0]
+        mom[Momentum.VISCOUS, k, 1] += c * visc[k, 1]
+    mom[Momentum.HOLD, 1, 0] += c * hold[0]
+    mom[Momentum.HOLD, 1, 1] += c * hold[1]
+
+
+@njit(cache=True)
+def add_pair_shear_impulse(mom, pair, shear, kind, held, dt, dl):
+    """The bed-shear wall function's impulse into mom[BED_SHEAR] (model E5): -tau_b dl dt on the water particle and
+    +tau_b dl dt on the surface grain of each strip's pair, the grain's only when it is free (a held grain's is
+    undone by the hold).  pair : (n_strips, 2) (water, grain) or -1; shear : (n_strips, 2) tau_b [Pa]."""
+    for s in range(pair.shape[0]):
+        jw = pair[s, 0]
+        jb = pair[s, 1]
+        if jw < 0:
+            continue
+        c = dt * dl
+        mom[Momentum.BED_SHEAR, kind[jw], 0] -= c * shear[s, 0]
+        mom[Momentum.BED_SHEAR, kind[jw], 1] -= c * shear[s, 1]
+        if not held[jb]:
+            mom[Momentum.BED_SHEAR, kind[jb], 0] += c * shear[s, 0]
+            mom[Momentum.BED_SHEAR, kind[jb], 1] += c * shear[s, 1]
+
+
+@njit(cache=True)
+def material_momentum(v, kind, phase, rho0, dl, n_mat, out):
+    """out[k] = sum_i m_i u_i over the material particles of kind k [kg m/s per metre]; out : (2, 2)."""
+    out[:] = 0.0
+    for i in range(n_mat):
+        m = rho0[phase[i]] * dl * dl
+        out[kind[i], 0] += m * v[i, 0]
+        out[kind[i], 1] += m * v[i, 1]

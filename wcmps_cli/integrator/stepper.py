@@ -28,6 +28,7 @@ from ..codes import (
     EffectivePressure,
     Energy,
     Info,
+    Momentum,
     PorePressure,
     Status,
     ViscousTerm,
@@ -99,7 +100,17 @@ from ..physics.rheology import (
 )
 from ..physics.shifting import apply_shift, shifting_displacement
 from ..physics.viscosity import viscous_acceleration_uniform
-from .energy import increment_work, kinetic_energy, pair_shear_work, prediction_work, share_work
+from .energy import (
+    add_impulse,
+    add_pair_shear_impulse,
+    add_prediction_impulse,
+    increment_work,
+    kinetic_energy,
+    material_momentum,
+    pair_shear_work,
+    prediction_work,
+    share_work,
+)
 from .implicit_viscosity import implicit_viscous_acceleration
 
 
@@ -133,8 +144,12 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
             return Status.GROW_NEIGHBOURS
         if plan.erosion:  # resting bed grains stop and are held for this step (E1-E4)
             ke = kinetic_energy(v, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
+            material_momentum(v, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.momentum_scratch)
+            wk.momentum[Momentum.HOLD] -= wk.momentum_scratch
             bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk)
             wk.energy[Energy.HOLD] += kinetic_energy(v, phase, prm.eos.rho0, prm.lattice.dl, n_mat) - ke
+            material_momentum(v, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.momentum_scratch)
+            wk.momentum[Momentum.HOLD] += wk.momentum_scratch
         umax = max_speed(v, n_mat)
         if not math.isfinite(umax):
             wk.info[Info.PARTICLE] = -1
@@ -165,9 +180,13 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
                 wk.energy[Energy.BED_SHEAR] += pair_shear_work(
                     wk.strip_pair, wk.strip_shear, v, wk.acc, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl
                 )
+                add_pair_shear_impulse(wk.momentum, wk.strip_pair, wk.strip_shear, kind, wk.held, dt, prm.lattice.dl)
             if plan.interphase_drag:
                 wk.energy[Energy.DRAG] += share_work(
                     v, wk.acc, wk.acc_drag, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat
+                )
+                add_impulse(
+                    wk.momentum, Momentum.DRAG, wk.acc_drag, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat
                 )
         predict_positions(x, v, wk.acc, gx, gy, dt, n_mat, prm.grid.lo0, prm.grid.period, wk.x_pred)
         if plan.gate:
@@ -181,6 +200,9 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         wk.energy[Energy.GRAVITY] += w_gravity
         wk.energy[Energy.VISCOUS] += w_viscous
         wk.energy[Energy.ARTIFICIAL] += w_art
+        add_prediction_impulse(
+            wk.momentum, wk.acc, gx, gy, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.held, plan.erosion
+        )
         commit_prediction(x, v, wk.x_pred, wk.acc, gx, gy, dt, n_mat)
         # 5. density and pressure at r*
         reuse = plan.erosion and wk.builds[0] == density_build
@@ -193,6 +215,7 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if plan.artificial_viscosity == ArtificialViscosity.BULK:
             bulk_viscosity_term(plan, x, v, kind, phase, n_mat, n_press, dt, prm, wk)
         wk.energy[Energy.PRESSURE] += increment_work(v, wk.acc, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
+        add_impulse(wk.momentum, Momentum.PRESSURE, wk.acc, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
         correct(x, v, wk.acc, dt, n_mat, prm.grid.lo0, prm.grid.period)
         if plan.continuity_density:  # the compression of the correction's displacement; p^{m+1} carries n^{m+1}
             density_update_term(x, phase, n_mat, dt, prm, wk, p)
@@ -691,6 +714,7 @@ def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
         wk.held, plan.erosion, wk.normal, plan.smooth_interface, wk.acc,
     )  # fmt: skip
     wk.energy[Energy.COLLISION] += increment_work(v, wk.acc, 1.0, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
+    add_impulse(wk.momentum, Momentum.COLLISION, wk.acc, 1.0, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
     apply_collision(x, v, wk.acc, dt, n_mat, prm.grid.lo0, prm.grid.period)
 
 

@@ -24,7 +24,7 @@ import h5py
 import numpy as np
 
 from .. import __version__
-from ..codes import N_ENERGY
+from ..codes import N_ENERGY, N_MOMENTUM_VALUES
 from ..config.loader import CaseError, case_from_text, case_to_yaml
 from ..config.models import Case
 from ..simulation import Clock, Snapshot
@@ -66,6 +66,7 @@ class Checkpoint:
     dt_stats: tuple[float, ...] = (0.0, 0.0, 0.0)  # time-step statistics of the run so far (codes.DtStat)
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # implicit-solver statistics (codes.CgStat)
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # the energy budget of the run so far (codes.Energy)
+    momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # its momentum budget (codes.Momentum, flat)
     wcmps_version: str = __version__
     path: Path | None = None
 
@@ -85,6 +86,7 @@ class Checkpoint:
             dt_stats=tuple(snap.dt_stats),
             cg_stats=tuple(snap.cg_stats),
             energy=tuple(snap.energy),
+            momentum=tuple(snap.momentum),
         )
 
     def snapshot(self) -> Snapshot:
@@ -99,6 +101,7 @@ class Checkpoint:
             dt_stats=tuple(self.dt_stats),
             cg_stats=tuple(self.cg_stats),
             energy=tuple(self.energy),
+            momentum=tuple(self.momentum),
         )
 
 
@@ -158,6 +161,7 @@ def write_checkpoint(path: Path, ck: Checkpoint) -> Path:
             run.attrs["dt_stats"] = json.dumps(list(ck.dt_stats))
             run.attrs["cg_stats"] = json.dumps(list(ck.cg_stats))
             run.attrs["energy"] = json.dumps(list(ck.energy))
+            run.attrs["momentum"] = json.dumps(list(ck.momentum))
             f.flush()
     return path
 
@@ -232,6 +236,7 @@ def _read_content(path: Path, f: h5py.File, version: int) -> tuple[Checkpoint, t
         dt_stats=tuple(json.loads(run["dt_stats"])) if "dt_stats" in run else (0.0, 0.0, 0.0),
         cg_stats=tuple(json.loads(run["cg_stats"])) if "cg_stats" in run else (0.0, 0.0, 0.0, 0.0),
         energy=_slots(json.loads(run["energy"]) if "energy" in run else [], N_ENERGY),
+        momentum=_slots(json.loads(run["momentum"]) if "momentum" in run else [], N_MOMENTUM_VALUES),
         wcmps_version=str(f.attrs["wcmps_version"]),
         path=path,
     )
