@@ -175,3 +175,29 @@ def test_the_velocity_is_recovered_from_the_momentum(m):
     q = ph.column_mass(h_w, ph.sheet(u)) * u
     assert np.allclose(ph.velocity(h_w, q), u, rtol=1e-10, atol=1e-12)
     assert np.all(ph.velocity(np.zeros(3), np.zeros(3)) == 0.0)  # dry and at rest
+
+
+def test_a_fixed_bed_with_bumps_keeps_them_and_barely_slows_the_front():
+    """Three bumps 5 mm high and 1.5-2 cm long (the shape a 5 mm eroding run leaves; docs/numerics.md, "What the
+    eroded bed's shape costs the front") in the shallow-water model with the log-law friction: the bed keeps them,
+    the water climbs them, and the front at 1 s moves by under 1 %."""
+    bumps = [(1.15, 1.17), (1.505, 1.52), (1.715, 1.735)]
+
+    def offset(x):
+        return sum(np.where((x > a) & (x < b), 0.005, 0.0) for a, b in bumps)
+
+    def fronts(bed_offset):
+        ps = mbr.solve(
+            H0, BED, 0.0, [0.5, 1.0], x_gate=X_GATE, domain=(0.0, 2.5), roughness=0.0105, n_cells=2000,
+            bed_offset=bed_offset,
+        )  # fmt: skip
+        return ps, [front_over_ritter(p) for p in ps]
+
+    flat_profiles, flat = fronts(None)
+    bumpy_profiles, bumpy = fronts(offset)
+    p = bumpy_profiles[-1]
+    assert np.allclose(p.z_b, BED.thickness + offset(p.x))  # m = 0: the bumps stay as they are
+    on_bump = (p.x > 1.505) & (p.x < 1.52)
+    assert np.all(p.surface[on_bump] > p.z_b[on_bump])  # wetted: the wave has passed over them
+    for a, b in zip(flat, bumpy):
+        assert b <= a and a - b < 0.01 * a

@@ -66,7 +66,7 @@ for the checks.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -246,6 +246,8 @@ def _rate(U: np.ndarray, ph: _Physics, dx: float) -> tuple[np.ndarray, float]:
     inside = (ph.g * 0.5 * (M_right + M_left) * (right[1] - left[1]))[1:-1]
     rate = -(flux[:, 1:] - flux[:, :-1]) / dx
     rate[2] -= (0.5 * (1.0 + a1[:-1]) * jump[:-1] + 0.5 * (1.0 - a1[1:]) * jump[1:] + inside) / dx
+    if ph.m == 0.0:  # a fixed bed: its shape stays (HLL's numerical flux would smear the steps of a bumpy bed)
+        rate[1] = 0.0
     return rate, float(max(-SL.min(), SR.max()))
 
 
@@ -294,6 +296,7 @@ def solve(
     g: float = G,
     n_cells: int = 1000,
     cfl: float = 0.4,
+    bed_offset: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> list[Profile]:
     """The dam break of Eq. (1)-(4) between walls at ``domain`` = (x_lo, x_hi) [m], at each of ``times`` [s].
 
@@ -303,8 +306,11 @@ def solve(
     coefficient (0: a fixed bed, the shallow-water equations, Ritter's problem); ``c_f``: the bed
     friction of Eq. (3) (0: frictionless, self-similar until a wave meets a wall); ``roughness``: k_s [m] of
     the log-law friction :func:`log_law_friction` instead of a constant ``c_f``.  Returns one
-    :class:`Profile` per time, in increasing time.  Raises ValueError if the bed is scoured down to the
-    floor (the model assumes a bed deep enough).
+    :class:`Profile` per time, in increasing time.  ``bed_offset``: the bed's initial departure from its
+    thickness, a function of the cell centres x [m] returning heights [m] (e.g. the bumps of a bed that an
+    eroding run left behind, held fixed with ``m = 0``; docs/numerics.md, "What the eroded bed's shape costs
+    the front"); None: flat.  Raises ValueError if the bed is scoured down to the floor (the model assumes a bed
+    deep enough).
     """
     if h0 <= 0.0 or bed.thickness < 0.0 or m < 0.0 or c_f < 0.0 or n_cells < 4:
         raise ValueError("solve: h0 > 0, bed thickness >= 0, m >= 0, c_f >= 0 and n_cells >= 4 required")
@@ -317,7 +323,8 @@ def solve(
     ph = _Physics(g=g, m=m, rho_w=bed.water_density, rho_m=bed.sheet_density, h_eps=1e-6 * h0)
     dx = (x_hi - x_lo) / n_cells
     x = x_lo + (np.arange(n_cells) + 0.5) * dx
-    U = np.array([np.where((x > start) & (x < x_gate), h0, 0.0), np.full(n_cells, bed.thickness), np.zeros(n_cells)])
+    z_b = np.full(n_cells, bed.thickness) + (0.0 if bed_offset is None else np.asarray(bed_offset(x), float))
+    U = np.array([np.where((x > start) & (x < x_gate), h0, 0.0), z_b, np.zeros(n_cells)])
     t, out = 0.0, []
     for target in sorted(float(s) for s in times):
         while t < target * (1.0 - 1e-12):
