@@ -4,7 +4,9 @@
 # with and without the bed-shear wall function.  The shallow-water model with the same friction and the same bumps
 # (analysis/mobile_bed_riemann.solve(bed_offset=...), fixed bed) moves its front at 1 s by 0.2 %.  The bed is not flat,
 # so Ritter's front is not scored: compare front_m (the front's distance past the gate), and the water's momentum
-# budget (summary.json momentum).  docs/numerics.md, "What the eroded bed's shape costs the front".
+# budget (summary.json momentum).  The bumpy variants name the analysis's bed thickness and water depth as the scene
+# gives them (the top of the bumps), which front_m does not use.  docs/numerics.md, "What the eroded bed's shape
+# costs the front".
 # Run: wcmps study cases/studies/erosional_bed_bumps.yaml --workers 2   (6 runs of 11,512-11,523 particles,
 #      about 3 min on 2 cores)
 study: erosional_bed_bumps
@@ -20,13 +22,15 @@ variants:
     set: ["geometry.blocks=[{name: bed_upstream, material: pvc_bed, lo: [0.0, 0.0], hi: [1.1, 0.05]},
            {name: bed, material: pvc_bed, polygon: [[1.1, 0.0], [2.5, 0.0], [2.5, 0.05], [1.52, 0.05], [1.52, 0.055],
            [1.5, 0.055], [1.5, 0.05], [1.1, 0.05]]},
-           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]",
+          analysis.bed_thickness=0.055, analysis.water_depth=0.095]
   - name: three_bumps
     set: ["geometry.blocks=[{name: bed_upstream, material: pvc_bed, lo: [0.0, 0.0], hi: [1.1, 0.05]},
            {name: bed, material: pvc_bed, polygon: [[1.1, 0.0], [2.5, 0.0], [2.5, 0.05], [1.735, 0.05], [1.735, 0.055],
            [1.715, 0.055], [1.715, 0.05], [1.52, 0.05], [1.52, 0.055], [1.505, 0.055], [1.505, 0.05], [1.17, 0.05],
            [1.17, 0.055], [1.15, 0.055], [1.15, 0.05], [1.1, 0.05]]},
-           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]",
+          analysis.bed_thickness=0.055, analysis.water_depth=0.095]
   - name: flat_no_bed_shear
     set: [materials.pvc_bed.erosion.bed_shear=false]
   - name: one_bump_no_bed_shear
@@ -34,12 +38,14 @@ variants:
           "geometry.blocks=[{name: bed_upstream, material: pvc_bed, lo: [0.0, 0.0], hi: [1.1, 0.05]},
            {name: bed, material: pvc_bed, polygon: [[1.1, 0.0], [2.5, 0.0], [2.5, 0.05], [1.52, 0.05], [1.52, 0.055],
            [1.5, 0.055], [1.5, 0.05], [1.1, 0.05]]},
-           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]",
+          analysis.bed_thickness=0.055, analysis.water_depth=0.095]
   - name: three_bumps_no_bed_shear
     set: [materials.pvc_bed.erosion.bed_shear=false,
           "geometry.blocks=[{name: bed_upstream, material: pvc_bed, lo: [0.0, 0.0], hi: [1.1, 0.05]},
            {name: bed, material: pvc_bed, polygon: [[1.1, 0.0], [2.5, 0.0], [2.5, 0.05], [1.735, 0.05], [1.735, 0.055],
            [1.715, 0.055], [1.715, 0.05], [1.52, 0.05], [1.52, 0.055], [1.505, 0.055], [1.505, 0.05], [1.17, 0.05],
            [1.17, 0.055], [1.15, 0.055], [1.15, 0.05], [1.1, 0.05]]},
-           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]"]
+           {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]",
+          analysis.bed_thickness=0.055, analysis.water_depth=0.095]
 columns: [front_m_t0.25, front_m_t0.5, front_m_t0.75, front_m_t1, mass_change_water]

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from wcmps_cli.codes import Kernel
-from wcmps_cli.integrator.energy import increment_work, kinetic_energy, prediction_work
+from wcmps_cli.integrator.energy import increment_work, kinetic_energy_and_momentum, prediction_work
 from wcmps_cli.operators.weights import divergence_constant, weight_of_distances
 from wcmps_cli.physics.acoustic import (
     add_bulk_viscous_acceleration,
@@ -124,29 +124,40 @@ def test_corrected_viscosity_leaves_a_quadratic_field_alone_and_damps_noise(latt
 
 
 def test_sub_step_works_add_up_to_the_kinetic_energy_change():
+    """The works add up to the kinetic energy's change, and the impulses of the same passes to the momentum's."""
+    from wcmps_cli.codes import Momentum
+
     rng = np.random.default_rng(7)
     n = 50
     v, acc, art = rng.normal(size=(n, 2)), rng.normal(size=(n, 2)), rng.normal(size=(n, 2))
     phase = rng.integers(0, 2, n).astype(np.int8)
+    kind = phase.astype(np.int64)
+    held = np.zeros(n, np.int8)
     rho0 = np.array([1000.0, 2650.0])
     dt, dl, gx, gy = 1e-3, 0.01, 0.0, -9.81
-    e0 = kinetic_energy(v, phase, rho0, dl, n)
-    wg, wv, wa = prediction_work(v, acc, art, gx, gy, dt, phase, rho0, dl, n)
+    mom = np.zeros((7, 2, 2))
+    p0, p1, p2 = np.zeros((2, 2)), np.zeros((2, 2)), np.zeros((2, 2))
+
+    def energy(u, out):
+        return kinetic_energy_and_momentum(u, kind, phase, rho0, dl, n, out)
+
+    e0 = energy(v, p0)
+    wg, wv, wa = prediction_work(v, acc, art, gx, gy, dt, kind, phase, rho0, dl, n, held, False, mom)
     v1 = v + dt * (acc + [gx, gy])
-    assert kinetic_energy(v1, phase, rho0, dl, n) - e0 == pytest.approx(wg + wv, rel=1e-12)
+    assert energy(v1, p1) - e0 == pytest.approx(wg + wv, rel=1e-12)
+    assert np.allclose(p1 - p0, mom[Momentum.GRAVITY] + mom[Momentum.VISCOUS], rtol=1e-12, atol=1e-15)
     m = rho0[phase] * dl * dl
     assert wa == pytest.approx((m[:, None] * (v + 0.5 * dt * (acc + [gx, gy])) * art).sum() * dt, rel=1e-12)
-    w = increment_work(v1, acc, dt, phase, rho0, dl, n)
-    assert kinetic_energy(v1 + dt * acc, phase, rho0, dl, n) - kinetic_energy(v1, phase, rho0, dl, n) == (
-        pytest.approx(w, rel=1e-12)
-    )
+    w = increment_work(v1, acc, dt, kind, phase, rho0, dl, n, mom, Momentum.PRESSURE)
+    assert energy(v1 + dt * acc, p2) - energy(v1, p1) == pytest.approx(w, rel=1e-12)
+    assert np.allclose(p2 - p1, mom[Momentum.PRESSURE], rtol=1e-12, atol=1e-15)
 
 
 def test_the_impulse_kernels_split_by_kind_and_leave_held_grains_to_the_hold():
-    """add_prediction_impulse: gravity and a_visc per kind, a held grain's a_visc (= -g) into HOLD;
+    """prediction_work: gravity and a_visc per kind, a held grain's a_visc (= -g) into HOLD;
     add_pair_shear_impulse: -tau dl dt on the water, +tau dl dt on a free grain, nothing on a held one."""
     from wcmps_cli.codes import Momentum
-    from wcmps_cli.integrator.energy import add_pair_shear_impulse, add_prediction_impulse
+    from wcmps_cli.integrator.energy import add_pair_shear_impulse
 
     kind = np.array([0, 1, 1])
     phase = np.array([0, 1, 1])
@@ -154,8 +165,9 @@ def test_the_impulse_kernels_split_by_kind_and_leave_held_grains_to_the_hold():
     dl, dt, gy = 0.01, 1e-3, -9.81
     held = np.array([0, 0, 1], np.int8)
     acc = np.array([[1.0, 0.0], [2.0, 0.5], [0.0, -gy]])
+    v = np.zeros((3, 2))
     mom = np.zeros((7, 2, 2))
-    add_prediction_impulse(mom, acc, 0.0, gy, dt, kind, phase, rho0, dl, 3, held, True)
+    prediction_work(v, acc, np.zeros((0, 2)), 0.0, gy, dt, kind, phase, rho0, dl, 3, held, True, mom)
     m = rho0[phase] * dl * dl * dt
     assert mom[Momentum.GRAVITY, 1, 1] == pytest.approx(2 * m[1] * gy)
     assert mom[Momentum.VISCOUS, 0, 0] == pytest.approx(m[0]) and mom[Momentum.VISCOUS, 1, 0] == pytest.approx(2 * m[1])

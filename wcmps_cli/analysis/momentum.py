@@ -10,7 +10,8 @@ kind the scene has (``fluid``, ``sediment``) [x, y in N s per metre of depth]:
 - the impulse of each term: ``gravity``, ``viscous`` (rheology, elastic stress, wall friction, artificial viscosity,
   bed shear, drag), of which ``bed_shear`` (E5) and ``interphase_drag`` (E6), ``pressure``, ``collisions``,
   ``bed_hold`` (E4: grains stopped, and the held grains kept still);
-- ``closure``: (momentum gained - the sum of the impulses) / the largest impulse, per component.
+- ``closure``: (momentum gained - the sum of the impulses) / the largest impulse of either component, per
+  component.
 
 Pairs of one kind cancel in that kind's sums where the pair force is antisymmetric, so a fluid's ``viscous`` and
 ``collisions`` are what the sediment and the walls exert on it.  Its ``pressure`` also holds what the MPS gradient
@@ -88,7 +89,7 @@ class MomentumBudget:
             vec = {q: np.array([last[f"{name}_{q}_x"], last[f"{name}_{q}_y"]]) for q in QUANTITIES}
             gained = vec["momentum"] - self.p0[k]
             summed = sum(vec[t] for t in TERMS if t not in SHARES)
-            scale = np.maximum(np.max([np.abs(vec[t]) for t in TERMS], axis=0), 1e-300)
+            scale = max(max(float(np.abs(vec[t]).max()) for t in TERMS), 1e-300)  # x and y alike: at rest x is 0
             out[name] = {
                 "momentum": vec["momentum"].tolist(),
                 "momentum_initial": self.p0[k].tolist(),

@@ -17,7 +17,6 @@ gradient with Koshizuka's p_min is not a sum of antisymmetric pairs).
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 from ..codes import Momentum
@@ -36,11 +35,23 @@ def share_work(v, acc, part, gx, gy, dt, phase, rho0, dl, n_mat):
 
 
 @njit(cache=True)
-def prediction_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat):
+def prediction_work(v, acc, acc_art, gx, gy, dt, kind, phase, rho0, dl, n_mat, held, erosion, mom):
     """(W_gravity, W_viscous, W_artificial) of u* = u + dt (a_visc + g) [J/m]; call before the velocities are
-    committed.  W_artificial is the share of ``acc_art``, a part of a_visc (0 when it is empty)."""
+    committed.  W_artificial is the share of ``acc_art``, a part of a_visc (0 when it is empty).
+
+    In the same pass the prediction's impulse goes into ``mom`` (codes.Momentum) [N s/m]: gravity's into GRAVITY,
+    a_visc's into VISCOUS, and for the held grains (E4, ``erosion``) their a_visc, which cancels their weight and
+    every other force on them, into HOLD."""
     wg = 0.0
     wv = 0.0
+    mass_f = 0.0  # by kind: fluid, sediment
+    mass_s = 0.0
+    fx = 0.0  # sum m a_visc: fluid, free sediment, held sediment
+    fy = 0.0
+    sx = 0.0
+    sy = 0.0
+    hx = 0.0
+    hy = 0.0
     for i in range(n_mat):
         dux = dt * (acc[i, 0] + gx)
         duy = dt * (acc[i, 1] + gy)
@@ -49,7 +60,29 @@ def prediction_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat):
         m = rho0[phase[i]]
         wg += m * (mx * gx + my * gy)
         wv += m * (mx * acc[i, 0] + my * acc[i, 1])
+        if kind[i] == 0:
+            mass_f += m
+            fx += m * acc[i, 0]
+            fy += m * acc[i, 1]
+        else:
+            mass_s += m
+            if erosion and held[i]:
+                hx += m * acc[i, 0]
+                hy += m * acc[i, 1]
+            else:
+                sx += m * acc[i, 0]
+                sy += m * acc[i, 1]
     s = dt * dl * dl
+    mom[Momentum.GRAVITY, 0, 0] += s * mass_f * gx
+    mom[Momentum.GRAVITY, 0, 1] += s * mass_f * gy
+    mom[Momentum.GRAVITY, 1, 0] += s * mass_s * gx
+    mom[Momentum.GRAVITY, 1, 1] += s * mass_s * gy
+    mom[Momentum.VISCOUS, 0, 0] += s * fx
+    mom[Momentum.VISCOUS, 0, 1] += s * fy
+    mom[Momentum.VISCOUS, 1, 0] += s * sx
+    mom[Momentum.VISCOUS, 1, 1] += s * sy
+    mom[Momentum.HOLD, 1, 0] += s * hx
+    mom[Momentum.HOLD, 1, 1] += s * hy
     wa = share_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat) if acc_art.shape[0] > 0 else 0.0
     return wg * s, wv * s, wa
 
@@ -75,23 +108,31 @@ def pair_shear_work(pair, shear, v, acc, gx, gy, dt, phase, rho0, dl):
 
 
 @njit(cache=True)
-def increment_work(v, du, scale, phase, rho0, dl, n_mat):
-    """sum_i m_i (u_i + du_i/2) . du_i with du = scale * ``du`` [J/m]; call before u += du."""
+def increment_work(v, du, scale, kind, phase, rho0, dl, n_mat, mom, term):
+    """sum_i m_i (u_i + du_i/2) . du_i with du = scale * ``du`` [J/m]; call before u += du.  In the same pass the
+    impulse sum_i m_i du_i of the fluid and of the sediment goes into mom[term] (codes.Momentum) [N s/m]."""
     w = 0.0
+    fx = 0.0
+    fy = 0.0
+    sx = 0.0
+    sy = 0.0
     for i in range(n_mat):
         dux = scale * du[i, 0]
         duy = scale * du[i, 1]
-        w += rho0[phase[i]] * ((v[i, 0] + 0.5 * dux) * dux + (v[i, 1] + 0.5 * duy) * duy)
-    return w * dl * dl
-
-
-@njit(cache=True)
-def kinetic_energy(v, phase, rho0, dl, n_mat):
-    """sum_i m_i |u_i|^2 / 2 [J/m]."""
-    e = 0.0
-    for i in range(n_mat):
-        e += rho0[phase[i]] * (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
-    return 0.5 * e * dl * dl
+        m = rho0[phase[i]]
+        w += m * ((v[i, 0] + 0.5 * dux) * dux + (v[i, 1] + 0.5 * duy) * duy)
+        if kind[i] == 0:
+            fx += m * dux
+            fy += m * duy
+        else:
+            sx += m * dux
+            sy += m * duy
+    c = dl * dl
+    mom[term, 0, 0] += c * fx
+    mom[term, 0, 1] += c * fy
+    mom[term, 1, 0] += c * sx
+    mom[term, 1, 1] += c * sy
+    return w * c
 
 
 @njit(cache=True)
@@ -118,34 +159,6 @@ def add_impulse(mom, term, du, scale, kind, phase, rho0, dl, n_mat):
 
 
 @njit(cache=True)
-def add_prediction_impulse(mom, acc, gx, gy, dt, kind, phase, rho0, dl, n_mat, held, erosion):
-    """The prediction u* = u + dt (a_visc + g): gravity's impulse into mom[GRAVITY], a_visc's into mom[VISCOUS], and,
-    for the held grains (E4, ``erosion``), their a_visc (which cancels their weight and everything else) into
-    mom[HOLD] [N s/m]."""
-    mass = np.zeros(2)  # by kind, / (dl^2 dt)
-    visc = np.zeros((2, 2))
-    hold = np.zeros(2)  # the sediment's only
-    for i in range(n_mat):
-        k = kind[i]
-        m = rho0[phase[i]]
-        mass[k] += m
-        if erosion and held[i]:
-            hold[0] += m * acc[i, 0]
-            hold[1] += m * acc[i, 1]
-        else:
-            visc[k, 0] += m * acc[i, 0]
-            visc[k, 1] += m * acc[i, 1]
-    c = dt * dl * dl
-    for k in range(2):
-        mom[Momentum.GRAVITY, k, 0] += c * mass[k] * gx
-        mom[Momentum.GRAVITY, k, 1] += c * mass[k] * gy
-        mom[Momentum.VISCOUS, k, 0] += c * visc[k, 0]
-        mom[Momentum.VISCOUS, k, 1] += c * visc[k, 1]
-    mom[Momentum.HOLD, 1, 0] += c * hold[0]
-    mom[Momentum.HOLD, 1, 1] += c * hold[1]
-
-
-@njit(cache=True)
 def add_pair_shear_impulse(mom, pair, shear, kind, held, dt, dl):
     """The bed-shear wall function's impulse into mom[BED_SHEAR] (model E5): -tau_b dl dt on the water particle and
     +tau_b dl dt on the surface grain of each strip's pair, the grain's only when it is free (a held grain's is
@@ -164,10 +177,16 @@ def add_pair_shear_impulse(mom, pair, shear, kind, held, dt, dl):
 
 
 @njit(cache=True)
-def material_momentum(v, kind, phase, rho0, dl, n_mat, out):
-    """out[k] = sum_i m_i u_i over the material particles of kind k [kg m/s per metre]; out : (2, 2)."""
+def kinetic_energy_and_momentum(v, kind, phase, rho0, dl, n_mat, out):
+    """sum_i m_i |u_i|^2 / 2 [J/m], and in ``out`` (2, 2) the momentum sum_i m_i u_i of the fluid and of the
+    sediment [kg m/s per metre], in one pass."""
+    e = 0.0
     out[:] = 0.0
     for i in range(n_mat):
-        m = rho0[phase[i]] * dl * dl
+        m = rho0[phase[i]]
+        e += m * (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
         out[kind[i], 0] += m * v[i, 0]
         out[kind[i], 1] += m * v[i, 1]
+    c = dl * dl
+    out *= c
+    return 0.5 * e * c

@@ -103,10 +103,8 @@ from ..physics.viscosity import viscous_acceleration_uniform
 from .energy import (
     add_impulse,
     add_pair_shear_impulse,
-    add_prediction_impulse,
     increment_work,
-    kinetic_energy,
-    material_momentum,
+    kinetic_energy_and_momentum,
     pair_shear_work,
     prediction_work,
     share_work,
@@ -143,12 +141,13 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         if not refresh_neighbours(x, n_press, prm, wk):
             return Status.GROW_NEIGHBOURS
         if plan.erosion:  # resting bed grains stop and are held for this step (E1-E4)
-            ke = kinetic_energy(v, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
-            material_momentum(v, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.momentum_scratch)
+            rho0, dl = prm.eos.rho0, prm.lattice.dl
+            ke = kinetic_energy_and_momentum(v, kind, phase, rho0, dl, n_mat, wk.momentum_scratch)
             wk.momentum[Momentum.HOLD] -= wk.momentum_scratch
             bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk)
-            wk.energy[Energy.HOLD] += kinetic_energy(v, phase, prm.eos.rho0, prm.lattice.dl, n_mat) - ke
-            material_momentum(v, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.momentum_scratch)
+            wk.energy[Energy.HOLD] += (
+                kinetic_energy_and_momentum(v, kind, phase, rho0, dl, n_mat, wk.momentum_scratch) - ke
+            )
             wk.momentum[Momentum.HOLD] += wk.momentum_scratch
         umax = max_speed(v, n_mat)
         if not math.isfinite(umax):
@@ -195,14 +194,12 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
             return Status.GROW_NEIGHBOURS
         record_dt(dt_limit, umax, prm, wk.dt_stats)  # here: a step retried after GROW_NEIGHBOURS counts once
         w_gravity, w_viscous, w_art = prediction_work(
-            v, wk.acc, wk.acc_art, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat
-        )
+            v, wk.acc, wk.acc_art, gx, gy, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.held, plan.erosion,
+            wk.momentum,
+        )  # fmt: skip
         wk.energy[Energy.GRAVITY] += w_gravity
         wk.energy[Energy.VISCOUS] += w_viscous
         wk.energy[Energy.ARTIFICIAL] += w_art
-        add_prediction_impulse(
-            wk.momentum, wk.acc, gx, gy, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.held, plan.erosion
-        )
         commit_prediction(x, v, wk.x_pred, wk.acc, gx, gy, dt, n_mat)
         # 5. density and pressure at r*
         reuse = plan.erosion and wk.builds[0] == density_build
@@ -214,8 +211,9 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
         pressure_gradient_term(plan, p, x, kind, phase, n_mat, reuse, prm, wk)  # held rows get 0
         if plan.artificial_viscosity == ArtificialViscosity.BULK:
             bulk_viscosity_term(plan, x, v, kind, phase, n_mat, n_press, dt, prm, wk)
-        wk.energy[Energy.PRESSURE] += increment_work(v, wk.acc, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
-        add_impulse(wk.momentum, Momentum.PRESSURE, wk.acc, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
+        wk.energy[Energy.PRESSURE] += increment_work(
+            v, wk.acc, dt, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.momentum, Momentum.PRESSURE
+        )
         correct(x, v, wk.acc, dt, n_mat, prm.grid.lo0, prm.grid.period)
         if plan.continuity_density:  # the compression of the correction's displacement; p^{m+1} carries n^{m+1}
             density_update_term(x, phase, n_mat, dt, prm, wk, p)
@@ -713,8 +711,9 @@ def collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk):
         v, x, kind, phase, wk.nbr, wk.nbr_count, n_mat, col.distance, col.restitution, prm.grid.period, prm.eos.rho0,
         wk.held, plan.erosion, wk.normal, plan.smooth_interface, wk.acc,
     )  # fmt: skip
-    wk.energy[Energy.COLLISION] += increment_work(v, wk.acc, 1.0, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
-    add_impulse(wk.momentum, Momentum.COLLISION, wk.acc, 1.0, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat)
+    wk.energy[Energy.COLLISION] += increment_work(
+        v, wk.acc, 1.0, kind, phase, prm.eos.rho0, prm.lattice.dl, n_mat, wk.momentum, Momentum.COLLISION
+    )
     apply_collision(x, v, wk.acc, dt, n_mat, prm.grid.lo0, prm.grid.period)
 
 
