@@ -546,7 +546,7 @@ def budget(checkpoint: Path, x_min: float, x_max: float, material: str | None) -
         f"{mass:.3f} kg/m, x-momentum {mass * s.v[region, 0].mean():.3f} kg/(m s)"
     )
     for (term, group), f in force_budget(run.sim, region).items():
-        click.echo(f"  {term:8s} from {group:12s}  Fx = {f[0]:+9.3f} N/m  Fy = {f[1]:+9.3f} N/m  P = {f[2]:+9.4f} W/m")
+        click.echo(f"  {term:9s} from {group:13s}  Fx = {f[0]:+9.3f} N/m  Fy = {f[1]:+9.3f} N/m  P = {f[2]:+9.4f} W/m")
 
 
 @main.command()

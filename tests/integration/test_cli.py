@@ -9,10 +9,11 @@ import pytest
 from click.testing import CliRunner
 
 from wcmps_cli.cli import main
+from wcmps_cli.config import load_case
 from wcmps_cli.io.checkpoint import write_checkpoint
 from wcmps_cli.runner import Run
 
-from ..helpers import ROOT, case_files, coarse_case, study_files
+from ..helpers import EROSIONAL, ROOT, case_files, coarse_case, study_files
 
 pytestmark = pytest.mark.integration
 
@@ -122,3 +123,20 @@ def test_budget_of_a_checkpoint(checkpoints):
     assert r.exit_code == 0 and "particles of water with" in r.output, r.output
     r = invoke("budget", str(a), "--material", "mud")
     assert r.exit_code != 0 and "--material 'mud'" in r.output
+
+
+@pytest.mark.slow
+def test_the_budget_of_water_over_a_mobile_bed_has_the_wall_functions_line(tmp_path):
+    """The bed-shear wall function (E5) is a line of the region's budget: it holds the water back (-x) and does
+    negative work on it; the surface grains' share goes to the sediment's budget."""
+    run = Run(load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.4", "output.frame_interval=null"]))
+    run.run(until=0.3)
+    path = write_checkpoint(tmp_path / "checkpoint_000000001.h5", run.checkpoint())
+    lines = {}
+    for material in ("water", "pvc_bed"):
+        r = invoke("budget", str(path), "--material", material, "--x-min", "1.0")
+        assert r.exit_code == 0, r.output
+        lines[material] = next(x for x in r.output.splitlines() if x.split()[:2] == ["bed", "shear"])
+    fx = {m: float(line.split("Fx =")[1].split()[0]) for m, line in lines.items()}
+    assert fx["water"] < 0.0 < fx["pvc_bed"] <= -fx["water"]  # the held grains' share is the hold's
+    assert float(lines["water"].split("P =")[1].split()[0]) < 0.0

@@ -19,7 +19,11 @@ exact for the sums that are linear in the pairs:
   rheology's mu_eff (the implicit step's own force is the same operator at u*);
 - elastic, per neighbour kind (elastic materials, model S1): the MPS divergence of the stress;
 - the interphase drag (model E6, with ``erosion.drag``), over all neighbours (a grain's drag rate is that of its
-  whole row).
+  whole row);
+- the bed-shear wall function (model E5, with ``erosion.bed_shear``): -tau_b dl on the water particle and +tau_b dl
+  on the free surface grain of each strip's pair, for those in the region (the run's own stresses of its last
+  step).  Before this line (session 17) a region's budget left it out, and with it the largest force on the water
+  over an eroding bed; the run's own momentum budget (summary.json ``momentum``) has every term.
 
 Each is summed as m_i a_i over the region [N per metre of width], and as its power m_i a_i . u_i [W/m]: where
 the region's kinetic energy goes, term by term and neighbour by neighbour (a term's power summed over every
@@ -104,4 +108,23 @@ def force_budget(sim, region: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
     out["pressure", shift] = total(plan, full, "pressure") - out["pressure", "all (plain)"]
     if plan.interphase_drag:
         out["drag", "all"] = total(plan, full, "drag")
+    if plan.erosion and plan.bed_shear:
+        out["bed shear", "wall function"] = _bed_shear(sim, region)
     return out
+
+
+def _bed_shear(sim, region: np.ndarray) -> np.ndarray:
+    """(Fx, Fy, power) of the wall function E5 on the particles ``region``: each strip's pair (water, surface grain)
+    takes -tau_b dl and +tau_b dl (the grain's only if it is free) [N/m, W/m]."""
+    wk, v, dl = sim.wk, sim.state.v, sim.prm.lattice.dl
+    inside = np.zeros(sim.state.n, bool)
+    inside[region] = True
+    f = np.zeros(3)
+    for (jw, jb), tau in zip(wk.strip_pair, wk.strip_shear):
+        if jw < 0:
+            continue
+        for j, sign in ((jw, -1.0), (jb, 1.0)):
+            if inside[j] and not (sign > 0 and wk.held[j]):
+                fx, fy = sign * tau[0] * dl, sign * tau[1] * dl
+                f += (fx, fy, fx * v[j, 0] + fy * v[j, 1])
+    return f
