@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from ..codes import Momentum
+from ..codes import Kind, Momentum
 
 
 @njit(cache=True)
@@ -60,7 +60,7 @@ def prediction_work(v, acc, acc_art, gx, gy, dt, kind, phase, rho0, dl, n_mat, h
         m = rho0[phase[i]]
         wg += m * (mx * gx + my * gy)
         wv += m * (mx * acc[i, 0] + my * acc[i, 1])
-        if kind[i] == 0:
+        if kind[i] == Kind.FLUID:
             mass_f += m
             fx += m * acc[i, 0]
             fy += m * acc[i, 1]
@@ -121,7 +121,7 @@ def increment_work(v, du, scale, kind, phase, rho0, dl, n_mat, mom, term):
         duy = scale * du[i, 1]
         m = rho0[phase[i]]
         w += m * ((v[i, 0] + 0.5 * dux) * dux + (v[i, 1] + 0.5 * duy) * duy)
-        if kind[i] == 0:
+        if kind[i] == Kind.FLUID:
             fx += m * dux
             fy += m * duy
         else:
@@ -145,7 +145,7 @@ def add_impulse(mom, term, du, scale, kind, phase, rho0, dl, n_mat):
     sy = 0.0
     for i in range(n_mat):
         m = rho0[phase[i]]
-        if kind[i] == 0:
+        if kind[i] == Kind.FLUID:
             fx += m * du[i, 0]
             fy += m * du[i, 1]
         else:
