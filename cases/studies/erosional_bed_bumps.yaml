@@ -48,4 +48,4 @@ variants:
            [1.17, 0.055], [1.15, 0.055], [1.15, 0.05], [1.1, 0.05]]},
            {name: reservoir, material: water, lo: [0.0, 0.05], hi: [1.0, 0.15]}]",
           analysis.bed_thickness=0.055, analysis.water_depth=0.095]
-columns: [front_m_t0.25, front_m_t0.5, front_m_t0.75, front_m_t1, mass_change_water]
+columns: [front_m_t0.25, front_m_t0.5, front_m_t0.75, front_m_t1, bed_rises_m_t1, mass_change_water]

@@ -28,7 +28,8 @@ more than 2 dl beyond the leading water edge, its largest displacement before th
 (``ahead_sediment_max_displacement_over_dl``; nothing should move there: bound 0.5) and the fraction
 of the bed that moved more than dl/2 while still ahead of the water (``ahead_sediment_moved_fraction``).
 At each profile time also ``surface_at_gate_m_t<T>`` (the water surface above the initial bed's top in the
-two strips either side of the dam) and, against the two-layer band (``*reference*``):
+two strips either side of the dam), ``bed_rises_m_t<T>`` (:func:`bed_rises` of the bed profile from the dam to
+the front, steps of dl/2 or more: 0 for the reference's monotone scour) and, against the two-layer band (``*reference*``):
 ``<figure>_reference_lo/hi[_m]_t<T>`` (the band's edges) and ``<figure>_outside_reference[_m]_t<T>`` (the
 run's distance outside the band: 0 inside, negative below its low edge, positive above its high edge)
 for the figures ``front_over_ritter``, ``scour_at_gate`` and ``surface_at_gate`` (scour and level taken
@@ -73,6 +74,20 @@ from ..probe import Probe, phase_density
 RITTER, SCOUR, SURFACE = "front_*ritter*", "scour_at_gate_*", "surface_at_gate_*"
 REFERENCE = "*reference*"  # the band of the two-layer model (Fraccarollo & Capart 2002)
 LOG_LAW = "*log_law_reference*"  # the same band resisted by the bed's own bed-shear law
+
+
+def bed_rises(zb: np.ndarray, step: float) -> float:
+    """The summed height [m] of the rises of ``step`` or more between consecutive profile strips of the bed ``zb``
+    (in the flow's direction), beyond one climb from its lowest point to its last strip.
+
+    0 for a bed that falls and then rises monotonically, as the two-layer reference's scour does behind its front; the
+    height of the mounds (and of the far walls of further pits) otherwise: the steps that face the flow and brake
+    it by form drag (docs/numerics.md, "What the eroded bed's shape costs the front").  A mound narrower than a
+    profile strip, or split between two, is read low."""
+    if zb.size < 2:
+        return 0.0
+    dz = np.diff(zb)
+    return max(0.0, float(dz[dz >= step].sum()) - max(0.0, float(zb[-1] - zb.min())))
 
 
 def reservoir(case: Case) -> Column | None:
@@ -360,6 +375,10 @@ class ErosionalDamBreakProbe(Probe):
                 out[f"mobile_sediment_m2_t{target:g}"] = float(d["mobile_sediment"][k])
                 if self.applies(SURFACE) and target in self.profiles:
                     out[f"surface_at_gate_m_t{target:g}"] = self.surface_at_gate(target)
+                if target in self.profiles:
+                    _, zb, _ = self.profiles[target]
+                    reach = (self.xc > self.gate_x) & (self.xc < self.gate_x + d["front_x"][k])
+                    out[f"bed_rises_m_t{target:g}"] = bed_rises(zb[reach], 0.5 * self.dl)
         moving = d["t"] > 0.0
         late = d["t"] >= 0.25 * d["t"][-1]
         if ritter:
