@@ -29,7 +29,8 @@ more than 2 dl beyond the leading water edge, its largest displacement before th
 of the bed that moved more than dl/2 while still ahead of the water (``ahead_sediment_moved_fraction``).
 At each profile time also ``surface_at_gate_m_t<T>`` (the water surface above the initial bed's top in the
 two strips either side of the dam), ``bed_rises_m_t<T>`` (:func:`bed_rises` of the bed profile from the dam to
-the front, steps of dl/2 or more: 0 for the reference's monotone scour) and, against the two-layer band (``*reference*``):
+the front, steps of dl/2 or more: 0 for the reference's monotone scour) and, against the two-layer band
+(``*reference*``):
 ``<figure>_reference_lo/hi[_m]_t<T>`` (the band's edges) and ``<figure>_outside_reference[_m]_t<T>`` (the
 run's distance outside the band: 0 inside, negative below its low edge, positive above its high edge)
 for the figures ``front_over_ritter``, ``scour_at_gate`` and ``surface_at_gate`` (scour and level taken
