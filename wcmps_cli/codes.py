@@ -199,7 +199,6 @@ class Momentum(IntEnum):
 
 N_MOMENTUM = 7
 N_MOMENTUM_VALUES = N_MOMENTUM * N_MATERIAL_KINDS * 2  # the momentum array's size
-MOMENTUM_SHARES = (Momentum.BED_SHEAR, Momentum.DRAG)  # parts of VISCOUS, not added to the change
 
 
 class CgStat(IntEnum):

@@ -155,9 +155,9 @@ def test_sub_step_works_add_up_to_the_kinetic_energy_change():
 
 def test_the_impulse_kernels_split_by_kind_and_leave_held_grains_to_the_hold():
     """prediction_work: gravity and a_visc per kind, a held grain's a_visc (= -g) into HOLD;
-    add_pair_shear_impulse: -tau dl dt on the water, +tau dl dt on a free grain, nothing on a held one."""
+    pair_shear_work: -tau dl dt on the water, +tau dl dt on a free grain, nothing on a held one."""
     from wcmps_cli.codes import Momentum
-    from wcmps_cli.integrator.energy import add_pair_shear_impulse
+    from wcmps_cli.integrator.energy import pair_shear_work
 
     kind = np.array([0, 1, 1])
     phase = np.array([0, 1, 1])
@@ -174,6 +174,6 @@ def test_the_impulse_kernels_split_by_kind_and_leave_held_grains_to_the_hold():
     assert mom[Momentum.HOLD, 1, 1] == pytest.approx(-m[2] * gy)  # the held grain's weight
     pair = np.array([[0, 1], [0, 2]])
     shear = np.array([[3.0, 0.0], [5.0, 0.0]])
-    add_pair_shear_impulse(mom, pair, shear, kind, held, dt, dl)
+    pair_shear_work(pair, shear, v, acc, 0.0, gy, dt, kind, phase, rho0, dl, held, mom)
     assert mom[Momentum.BED_SHEAR, 0, 0] == pytest.approx(-8.0 * dt * dl)
     assert mom[Momentum.BED_SHEAR, 1, 0] == pytest.approx(3.0 * dt * dl)  # the held grain's 5 Pa is not counted

@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from ..codes import ArtificialViscosity, Energy
+from .budget import SampledBudget, material_mass
 
 TERMS = {  # column -> Energy slot
     "gravity": Energy.GRAVITY,
@@ -45,15 +46,17 @@ COLUMNS = ("t", "kinetic", "potential_released", *TERMS)  # of a sample row (ene
 TAKEN = tuple(k for k in TERMS if k != "gravity")  # the terms that take energy from the flow (or give it)
 
 
-class EnergyBudget:
+class EnergyBudget(SampledBudget):
     """Samples the energy budget of a simulation (module docstring)."""
 
-    PREFIX = "energy."  # names of its arrays in a checkpoint's probe state
+    NAME = "energy"
+    PREFIX = "energy."
+    UNITS = "s; J/m"
+    COLUMNS = COLUMNS
 
     def __init__(self, sim):
-        self.sim = sim
+        super().__init__(sim)
         self.g = np.asarray(sim.case.gravity, dtype=float)
-        self.rows: list[tuple[float, ...]] = []
         self.x0 = self._material_by_id(sim)[1]  # initial positions by particle id, for the potential energy
         self.ke0 = self._kinetic(sim)
 
@@ -64,23 +67,16 @@ class EnergyBudget:
         order = np.argsort(s.pid[:n])
         return order, s.x[:n][order]
 
-    def _mass(self, sim) -> np.ndarray:
-        s = sim.state
-        return sim.prm.eos.rho0[s.phase[: s.n_material]] * sim.prm.lattice.dl**2  # per unit depth [kg/m]
-
     def _kinetic(self, sim) -> float:
         s = sim.state
-        return float(0.5 * (self._mass(sim) * (s.v[: s.n_material] ** 2).sum(axis=1)).sum())
+        return float(0.5 * (material_mass(sim) * (s.v[: s.n_material] ** 2).sum(axis=1)).sum())
 
     def sample(self, sim) -> None:
         order, x = self._material_by_id(sim)
-        m = self._mass(sim)[order]
+        m = material_mass(sim)[order]
         released = float((m * ((x - self.x0[: x.shape[0]]) @ self.g)).sum()) if x.shape == self.x0.shape else np.nan
         e = sim.wk.energy
         self.rows.append((sim.clock.t, self._kinetic(sim), released, *(float(e[k]) for k in TERMS.values())))
-
-    def series(self) -> np.ndarray:
-        return np.asarray(self.rows, float).reshape(-1, len(COLUMNS))
 
     def metrics(self) -> dict:
         """The budget at the last sample (module docstring); {} before any."""
@@ -109,30 +105,15 @@ class EnergyBudget:
             in (ArtificialViscosity.LAPLACIAN, ArtificialViscosity.MIXED),
         }
 
-    def write(self, folder: Path) -> list[Path]:
-        """energy.csv and energy.png in ``folder``; returns their paths."""
-        a = self.series()
-        if not len(a):
-            return []
-        csv = folder / "energy.csv"
-        np.savetxt(csv, a, delimiter=",", header=",".join(COLUMNS) + "  [s; J/m]", comments="")
-        png = folder / "energy.png"
-        _plot(a, png, self.sim.case.name)
-        return [csv, png]
+    def plot(self, a: np.ndarray, path: Path) -> None:
+        _plot(a, path, self.sim.case.name)
 
-    def state_dict(self) -> dict[str, np.ndarray]:
-        return {
-            self.PREFIX + "rows": self.series(),
-            self.PREFIX + "x0": self.x0,
-            self.PREFIX + "ke0": np.array([self.ke0]),
-        }
+    def initial_state(self) -> dict[str, np.ndarray]:
+        return {"x0": self.x0, "ke0": np.array([self.ke0])}
 
-    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
-        if self.PREFIX + "rows" in d:
-            width = len(COLUMNS)  # rows stored before a term was added have 0 for it
-            self.rows = [(tuple(r) + (0.0,) * width)[:width] for r in np.asarray(d[self.PREFIX + "rows"]).tolist()]
-            self.x0 = np.asarray(d[self.PREFIX + "x0"])
-            self.ke0 = float(d[self.PREFIX + "ke0"][0])
+    def load_initial_state(self, d: dict[str, np.ndarray]) -> None:
+        self.x0 = np.asarray(d["x0"])
+        self.ke0 = float(d["ke0"][0])
 
 
 def _plot(a: np.ndarray, path: Path, title: str) -> None:

@@ -20,6 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .budget import material_mass
+
 
 class HealthMonitor:
     """Samples energy, density deviation and speed of the material of a simulation."""
@@ -37,15 +39,11 @@ class HealthMonitor:
         self.n_initial = s.n_material
         self.rows: list[tuple[float, float, float, float]] = []  # (t, energy [J/m], max n*/n0 - 1, max speed)
 
-    def _mass(self, sim) -> np.ndarray:
-        s = sim.state
-        return sim.prm.eos.rho0[s.phase[: s.n_material]] * self.dl**2  # per unit depth [kg/m]
-
     def sample(self, sim) -> None:
         s = sim.state
         n = s.n_material
         v2 = (s.v[:n] ** 2).sum(axis=1)
-        energy = float((self._mass(sim) * (0.5 * v2 - s.x[:n] @ self.g)).sum())
+        energy = float((material_mass(sim) * (0.5 * v2 - s.x[:n] @ self.g)).sum())
         dev = float(sim.wk.nd[:n].max() / self.n0 - 1.0) if sim.clock.step > 0 else -np.inf  # n* after a step
         self.rows.append((sim.clock.t, energy, dev, float(np.sqrt(v2.max())) if n else 0.0))
 
@@ -55,7 +53,7 @@ class HealthMonitor:
         a = np.asarray(self.rows)
         e = a[:, 1]
         sim = self.sim
-        mass = self._mass(sim).sum()
+        mass = material_mass(sim).sum()
         scale = max(e[0] - e.min(), mass * np.linalg.norm(self.g) * self.dl)
         umax = a[:, 3].max()
         return {

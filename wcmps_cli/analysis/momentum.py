@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from ..codes import N_MATERIAL_KINDS, Kind, Momentum
+from .budget import SampledBudget, material_mass
 
 TERMS = {  # name -> Momentum slot
     "gravity": Momentum.GRAVITY,
@@ -42,28 +43,25 @@ QUANTITIES = ("momentum", *TERMS)
 COLUMNS = ("t", *(f"{k}_{q}_{c}" for k in KINDS for q in QUANTITIES for c in "xy"))  # of a sample row
 
 
-class MomentumBudget:
+class MomentumBudget(SampledBudget):
     """Samples the momentum budget of a simulation (module docstring)."""
 
-    PREFIX = "momentum."  # names of its arrays in a checkpoint's probe state
+    NAME = "momentum"
+    PREFIX = "momentum."
+    UNITS = "s; kg m/s and N s per metre"
+    COLUMNS = COLUMNS
 
     def __init__(self, sim):
-        self.sim = sim
-        self.rows: list[tuple[float, ...]] = []
+        super().__init__(sim)
         self.present = [k for k in range(N_MATERIAL_KINDS) if np.any(sim.state.kind[: sim.state.n_material] == k)]
         self.p0 = self._momentum(sim)
 
-    @staticmethod
-    def _momentum(sim) -> np.ndarray:
+    def _momentum(self, sim) -> np.ndarray:
         """(kind, component) momentum of the material now [kg m/s per metre]."""
         s = sim.state
         n = s.n_material
-        m = sim.prm.eos.rho0[s.phase[:n]] * sim.prm.lattice.dl**2
-        out = np.zeros((N_MATERIAL_KINDS, 2))
-        for k in range(N_MATERIAL_KINDS):
-            mine = s.kind[:n] == k
-            out[k] = (m[mine, None] * s.v[:n][mine]).sum(axis=0)
-        return out
+        mv = material_mass(sim)[:, None] * s.v[:n]
+        return np.array([mv[s.kind[:n] == k].sum(axis=0) for k in range(N_MATERIAL_KINDS)])
 
     def sample(self, sim) -> None:
         p = self._momentum(sim)
@@ -74,9 +72,6 @@ class MomentumBudget:
             for slot in TERMS.values():
                 row += [mom[slot, k, 0], mom[slot, k, 1]]
         self.rows.append(tuple(float(v) for v in row))
-
-    def series(self) -> np.ndarray:
-        return np.asarray(self.rows, float).reshape(-1, len(COLUMNS))
 
     def metrics(self) -> dict:
         """The budget at the last sample, for each kind the scene has (module docstring); {} before any."""
@@ -98,24 +93,14 @@ class MomentumBudget:
             }
         return out
 
-    def write(self, folder: Path) -> list[Path]:
-        """momentum.csv and momentum.png in ``folder``; returns their paths."""
-        a = self.series()
-        if not len(a):
-            return []
-        csv = folder / "momentum.csv"
-        np.savetxt(csv, a, delimiter=",", header=",".join(COLUMNS) + "  [s; kg m/s and N s per metre]", comments="")
-        png = folder / "momentum.png"
-        _plot(a, png, self.sim.case.name, [KINDS[k] for k in self.present])
-        return [csv, png]
+    def plot(self, a: np.ndarray, path: Path) -> None:
+        _plot(a, path, self.sim.case.name, [KINDS[k] for k in self.present])
 
-    def state_dict(self) -> dict[str, np.ndarray]:
-        return {self.PREFIX + "rows": self.series(), self.PREFIX + "p0": self.p0}
+    def initial_state(self) -> dict[str, np.ndarray]:
+        return {"p0": self.p0}
 
-    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
-        if self.PREFIX + "rows" in d:
-            self.rows = [tuple(r) for r in np.asarray(d[self.PREFIX + "rows"]).tolist()]
-            self.p0 = np.asarray(d[self.PREFIX + "p0"])
+    def load_initial_state(self, d: dict[str, np.ndarray]) -> None:
+        self.p0 = np.asarray(d["p0"])
 
 
 def _plot(a: np.ndarray, path: Path, title: str, kinds: list[str]) -> None:
@@ -129,9 +114,8 @@ def _plot(a: np.ndarray, path: Path, title: str, kinds: list[str]) -> None:
     for ax, kind in zip(axes[0], kinds):
         ax.plot(c["t"], c[f"{kind}_momentum_x"] - c[f"{kind}_momentum_x"][0], "k-", lw=2, label="momentum gained")
         for t, style in zip(TERMS, ("C7", "C0", "C0:", "C0--", "C1", "C2", "C3")):
-            if t != "gravity" or np.any(c[f"{kind}_gravity_x"] != 0.0):
-                if np.any(c[f"{kind}_{t}_x"] != 0.0):
-                    ax.plot(c["t"], c[f"{kind}_{t}_x"], style, label=t.replace("_", " "))
+            if np.any(c[f"{kind}_{t}_x"] != 0.0):
+                ax.plot(c["t"], c[f"{kind}_{t}_x"], style, label=t.replace("_", " "))
         ax.set_xlabel("t [s]")
         ax.set_ylabel("x impulse [N s/m]")
         ax.set_title(f"{kind}")

@@ -34,6 +34,15 @@ def share_work(v, acc, part, gx, gy, dt, phase, rho0, dl, n_mat):
     return w * dt * dl * dl
 
 
+@njit(cache=True, inline="always")
+def _add_by_kind(mom, term, c, fx, fy, sx, sy):
+    """mom[term] += c ((fx, fy) for the fluid, (sx, sy) for the sediment)."""
+    mom[term, 0, 0] += c * fx
+    mom[term, 0, 1] += c * fy
+    mom[term, 1, 0] += c * sx
+    mom[term, 1, 1] += c * sy
+
+
 @njit(cache=True)
 def prediction_work(v, acc, acc_art, gx, gy, dt, kind, phase, rho0, dl, n_mat, held, erosion, mom):
     """(W_gravity, W_viscous, W_artificial) of u* = u + dt (a_visc + g) [J/m]; call before the velocities are
@@ -73,26 +82,22 @@ def prediction_work(v, acc, acc_art, gx, gy, dt, kind, phase, rho0, dl, n_mat, h
                 sx += m * acc[i, 0]
                 sy += m * acc[i, 1]
     s = dt * dl * dl
-    mom[Momentum.GRAVITY, 0, 0] += s * mass_f * gx
-    mom[Momentum.GRAVITY, 0, 1] += s * mass_f * gy
-    mom[Momentum.GRAVITY, 1, 0] += s * mass_s * gx
-    mom[Momentum.GRAVITY, 1, 1] += s * mass_s * gy
-    mom[Momentum.VISCOUS, 0, 0] += s * fx
-    mom[Momentum.VISCOUS, 0, 1] += s * fy
-    mom[Momentum.VISCOUS, 1, 0] += s * sx
-    mom[Momentum.VISCOUS, 1, 1] += s * sy
-    mom[Momentum.HOLD, 1, 0] += s * hx
-    mom[Momentum.HOLD, 1, 1] += s * hy
+    _add_by_kind(mom, Momentum.GRAVITY, s, mass_f * gx, mass_f * gy, mass_s * gx, mass_s * gy)
+    _add_by_kind(mom, Momentum.VISCOUS, s, fx, fy, sx, sy)
+    _add_by_kind(mom, Momentum.HOLD, s, 0.0, 0.0, hx, hy)
     wa = share_work(v, acc, acc_art, gx, gy, dt, phase, rho0, dl, n_mat) if acc_art.shape[0] > 0 else 0.0
     return wg * s, wv * s, wa
 
 
 @njit(cache=True)
-def pair_shear_work(pair, shear, v, acc, gx, gy, dt, phase, rho0, dl):
+def pair_shear_work(pair, shear, v, acc, gx, gy, dt, kind, phase, rho0, dl, held, mom):
     """The bed-shear wall function's share of the prediction's work [J/m] (model E5): sum over the strips of
     m u_mid . a_shear for the water particle (a = -tau_b/(rho_w dl)) and the surface grain (+tau_b/(rho_b dl)) of
     each pair, with u_mid = u + dt (a_visc + g)/2 as in :func:`prediction_work`; call before the velocities are
-    committed.  pair : (n_strips, 2) (water, grain) or -1; shear : (n_strips, 2) tau_b [Pa]."""
+    committed.  pair : (n_strips, 2) (water, grain) or -1; shear : (n_strips, 2) tau_b [Pa].
+
+    In the same pass its impulse, -tau_b dl dt on the water and +tau_b dl dt on a free surface grain (a held grain's
+    is undone by the hold), goes into mom[BED_SHEAR] [N s/m]."""
     w = 0.0
     for s in range(pair.shape[0]):
         for side in range(2):
@@ -104,6 +109,9 @@ def pair_shear_work(pair, shear, v, acc, gx, gy, dt, phase, rho0, dl):
             my = v[i, 1] + 0.5 * dt * (acc[i, 1] + gy)
             # m_i a_i = rho_i dl^2 (sign tau_b / (rho_i dl)) = sign tau_b dl
             w += sign * (mx * shear[s, 0] + my * shear[s, 1])
+            if side == 0 or not held[i]:
+                mom[Momentum.BED_SHEAR, kind[i], 0] += sign * dt * dl * shear[s, 0]
+                mom[Momentum.BED_SHEAR, kind[i], 1] += sign * dt * dl * shear[s, 1]
     return w * dt * dl
 
 
@@ -128,10 +136,7 @@ def increment_work(v, du, scale, kind, phase, rho0, dl, n_mat, mom, term):
             sx += m * dux
             sy += m * duy
     c = dl * dl
-    mom[term, 0, 0] += c * fx
-    mom[term, 0, 1] += c * fy
-    mom[term, 1, 0] += c * sx
-    mom[term, 1, 1] += c * sy
+    _add_by_kind(mom, term, c, fx, fy, sx, sy)
     return w * c
 
 
@@ -151,29 +156,7 @@ def add_impulse(mom, term, du, scale, kind, phase, rho0, dl, n_mat):
         else:
             sx += m * du[i, 0]
             sy += m * du[i, 1]
-    c = scale * dl * dl
-    mom[term, 0, 0] += c * fx
-    mom[term, 0, 1] += c * fy
-    mom[term, 1, 0] += c * sx
-    mom[term, 1, 1] += c * sy
-
-
-@njit(cache=True)
-def add_pair_shear_impulse(mom, pair, shear, kind, held, dt, dl):
-    """The bed-shear wall function's impulse into mom[BED_SHEAR] (model E5): -tau_b dl dt on the water particle and
-    +tau_b dl dt on the surface grain of each strip's pair, the grain's only when it is free (a held grain's is
-    undone by the hold).  pair : (n_strips, 2) (water, grain) or -1; shear : (n_strips, 2) tau_b [Pa]."""
-    for s in range(pair.shape[0]):
-        jw = pair[s, 0]
-        jb = pair[s, 1]
-        if jw < 0:
-            continue
-        c = dt * dl
-        mom[Momentum.BED_SHEAR, kind[jw], 0] -= c * shear[s, 0]
-        mom[Momentum.BED_SHEAR, kind[jw], 1] -= c * shear[s, 1]
-        if not held[jb]:
-            mom[Momentum.BED_SHEAR, kind[jb], 0] += c * shear[s, 0]
-            mom[Momentum.BED_SHEAR, kind[jb], 1] += c * shear[s, 1]
+    _add_by_kind(mom, term, scale * dl * dl, fx, fy, sx, sy)
 
 
 @njit(cache=True)

@@ -102,7 +102,6 @@ from ..physics.shifting import apply_shift, shifting_displacement
 from ..physics.viscosity import viscous_acceleration_uniform
 from .energy import (
     add_impulse,
-    add_pair_shear_impulse,
     increment_work,
     kinetic_energy_and_momentum,
     pair_shear_work,
@@ -177,9 +176,9 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
             hold_rows(wk.held, wk.acc, -gx, -gy, n_mat)  # held grains: a_visc = -g, so u* = 0
             if plan.bed_shear:
                 wk.energy[Energy.BED_SHEAR] += pair_shear_work(
-                    wk.strip_pair, wk.strip_shear, v, wk.acc, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl
-                )
-                add_pair_shear_impulse(wk.momentum, wk.strip_pair, wk.strip_shear, kind, wk.held, dt, prm.lattice.dl)
+                    wk.strip_pair, wk.strip_shear, v, wk.acc, gx, gy, dt, kind, phase, prm.eos.rho0, prm.lattice.dl,
+                    wk.held, wk.momentum,
+                )  # fmt: skip
             if plan.interphase_drag:
                 wk.energy[Energy.DRAG] += share_work(
                     v, wk.acc, wk.acc_drag, gx, gy, dt, phase, prm.eos.rho0, prm.lattice.dl, n_mat
