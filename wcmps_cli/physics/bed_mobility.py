@@ -57,6 +57,14 @@ from ..operators.rows import interleaved_row
 KARMAN = 0.41  # von Karman's constant [-]
 SHEET_FLOW = 10.0  # sheet-flow layer thickness delta / (theta d) (Sumer et al. 1996) [-]
 SPLASH_HEIGHT = 2.0  # water more than this many spacings above the bed surface does not shear it [-]
+# Bed-load laws Phi = a (theta - theta_c)^1.5 as (a, theta_c) (model E7, Material.erosion.bed_load)
+BED_LOAD_LAWS = {
+    "meyer_peter_mueller": (8.0, 0.047),  # Meyer-Peter & Mueller (1948)
+    "wong_parker": (3.97, 0.0495),  # Wong & Parker (2006), their re-analysis of the same flume data
+    "wilson": (12.0, 0.047),  # Wilson (1966, 1987): sheet flow at high bed shear
+}
+EXCHANGE_REACH = 1.5  # a strip's lowest water particle more than this many spacings above its surface grain
+#                       (a gap under it) does not take a deposited grain's place [-]
 
 
 def dimensionless_grain_size(d: float, rho_g: float, rho_w: float, nu_w: float, g: float) -> float:
@@ -245,6 +253,129 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
         acc[jw, 1] -= cw * shear[s, 1]
         acc[jb, 0] += cb * shear[s, 0]
         acc[jb, 1] += cb * shear[s, 1]
+
+
+@njit(cache=True)
+def exchange_bed_load(
+    x, v, stress, phase, rho0, dl, gx, gy, dt, period, rate, threshold, slope_factor, half_width, pair, theta, shear,
+    top, area, kind, strip_start, strip_order, min_depth,
+):  # fmt: skip
+    """The sub-grid bed load of model E7: an Exner balance of the bed between strips, in whole particles.
+
+    Per strip s with an eroding surface grain (``pair[s]`` of :func:`bed_shields_number`), the bed-load flux along
+    x of the bed it carries, q_s = rate (theta_s - threshold)^1.5 tau_x / |tau_b| [m^2/s of bed: the grains'
+    volume over phi_s], rate = a sqrt((s - 1) g d^3) / phi_s of the law (Phi = a (theta - theta_c)^1.5) of the
+    grain's phase, 0 below the threshold, averaged over the 2 half_width + 1 strips around it that have a bed
+    under water (the particle-scale noise of the water's speed over the bed is not the flux's).  The flux through
+    the face between two strips is the upwind one, max(q_left, 0) + min(q_right, 0), less the bed's gravity
+    on its slope, slope_factor |q| dz_b/dx (slope_factor = 1 / tan(phi): a bed load carried down a slope faster
+    and up it slower, Bagnold 1966; z_b = top + area / dl, the bed's sub-grid level); a face carries none unless
+    water covers the bed on both sides (so the load stops where the water ends: the front's strips gain it), nor at
+    the domain's ends unless ``period`` > 0.  ``area[s]`` [m^2 per metre of depth], the bed the strip has gained
+    since its last exchange, changes by -dt (q_out - q_in) (the Exner equation, phi_s dz_b/dt = -dq/dx, times the strip
+    width dl).
+
+    Then, while some strip has lost half a particle's area (area <= -dl^2/2, its surface grain held) and another
+    has gained half of one (area >= dl^2/2, with its lowest water particle within 1.5 dl of its surface grain),
+    the surface grain of the one with the largest loss and the water particle on the bed of the one with the
+    largest gain exchange places, and each area moves by dl^2 (each strip once per step).  Both phases keep
+    their particles, volumes and velocities (the grain is held, u = 0; the water particle keeps its own), so mass
+    and momentum are exact; the grain's elastic stress is reset (it has moved to an unloaded surface).
+
+    x, v, stress : particle arrays (changed for the exchanged pairs); phase, rho0 : for the masses rho0 dl^2;
+    gx, gy [m/s^2] gravity; dt [s]; rate, threshold : (n_phases,); pair, theta, shear : per strip from
+    :func:`bed_shields_number`; area : (n_strips,) in/out.
+    Returns (the potential energy the exchanges raised [J/m], the number of exchanges).
+    """
+    ns = area.shape[0]
+    closed = period <= 0.0
+    q_strip = np.zeros(ns)
+    for s in range(ns):
+        jb = pair[s, 1]
+        if jb < 0:
+            continue
+        y_top = -math.inf
+        for qq in range(strip_start[s], strip_start[s + 1]):
+            j = strip_order[qq]
+            if kind[j] == Kind.FLUID:
+                y_top = max(y_top, x[j, 1])
+        if y_top + 0.5 * dl - top[s] < min_depth * dl:
+            continue
+        k = phase[jb]
+        excess = theta[s] - threshold[k]
+        tau = math.hypot(shear[s, 0], shear[s, 1])
+        if rate[k] > 0.0 and excess > 0.0 and tau > 0.0:
+            q_strip[s] = rate[k] * excess**1.5 * shear[s, 0] / tau
+    q = np.zeros(ns)
+    for s in range(ns):
+        if pair[s, 1] < 0:
+            continue
+        total = 0.0
+        count = 0
+        for o in range(-half_width, half_width + 1):
+            r = s + o
+            if closed and (r < 0 or r >= ns):
+                continue
+            r %= ns
+            if pair[r, 1] >= 0:
+                total += q_strip[r]
+                count += 1
+        q[s] = total / count
+    for s in range(ns):  # face s + 1/2 between strips s and s + 1 (wrapped on a periodic axis)
+        right = s + 1
+        if right == ns:
+            if closed:
+                continue
+            right = 0
+        jl = pair[s, 1]
+        if jl < 0 or pair[right, 1] < 0:  # no bed load where no water covers the bed
+            continue
+        f = max(q[s], 0.0) + min(q[right], 0.0)
+        slope = (top[right] + area[right] / dl - top[s] - area[s] / dl) / dl
+        f -= 0.5 * (abs(q[s]) + abs(q[right])) * slope_factor[phase[jl]] * slope
+        area[s] -= dt * f
+        area[right] += dt * f
+    half = 0.5 * dl * dl
+    used = np.zeros(ns, np.int8)
+    lift = 0.0
+    exchanges = 0
+    while True:
+        s_out = -1
+        s_in = -1
+        low = -half
+        high = half
+        for s in range(ns):
+            jw = pair[s, 0]
+            jb = pair[s, 1]
+            if used[s] != 0 or jb < 0:
+                continue
+            if area[s] <= low and v[jb, 0] == 0.0 and v[jb, 1] == 0.0:
+                low = area[s]
+                s_out = s
+            if area[s] >= high and x[jw, 1] - x[jb, 1] <= EXCHANGE_REACH * dl:
+                high = area[s]
+                s_in = s
+        if s_out < 0 or s_in < 0:
+            break
+        jb = pair[s_out, 1]
+        jw = pair[s_in, 0]
+        site0 = x[pair[s_in, 1], 0]  # on the lattice: a spacing above the surface grain it lands on
+        site1 = x[pair[s_in, 1], 1] + dl
+        dx0 = site0 - x[jb, 0]
+        dx1 = site1 - x[jb, 1]
+        x[jw, 0] = x[jb, 0]
+        x[jw, 1] = x[jb, 1]
+        x[jb, 0] = site0
+        x[jb, 1] = site1
+        for c in range(stress.shape[1]):
+            stress[jb, c] = 0.0
+        lift -= (rho0[phase[jb]] - rho0[phase[jw]]) * dl * dl * (gx * dx0 + gy * dx1)
+        area[s_out] += dl * dl
+        area[s_in] -= dl * dl
+        used[s_out] = 1
+        used[s_in] = 1
+        exchanges += 1
+    return lift, exchanges
 
 
 @njit(cache=True, inline="always")
