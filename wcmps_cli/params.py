@@ -20,7 +20,7 @@ from .codes import Kernel, Kind, Law, ViscosityMean, from_name
 from .config.models import Case, HerschelBulkley, MuI, Newtonian
 from .geometry.scene import boundary_layers, read_particle_set
 from .operators.weights import divergence_constant, lattice_constants
-from .physics.bed_mobility import BED_LOAD_LAWS, SHEET_FLOW, dimensionless_grain_size, van_rijn_critical_shields
+from .physics.bed_mobility import SHEET_FLOW, dimensionless_grain_size, van_rijn_critical_shields
 from .physics.elasticity import numerical_shear_modulus
 from .physics.interphase_drag import di_felice_drag
 from .physics.rheology import material_viscosity, mean_coefficients
@@ -132,9 +132,6 @@ class Erosion(NamedTuple):
     rest_speed: np.ndarray  # (n_phases,) below it a grain outside the mobile layer rests [m/s]
     drag: np.ndarray  # (n_phases,) int64: 1 where the grains in suspension feel the water's drag (E6)
     phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
-    bed_load_rate: np.ndarray  # (n_phases,) a sqrt((s - 1) g d^3) / phi_s of the bed-load law (E7) [m^2/s]; 0: none
-    bed_load_threshold: np.ndarray  # (n_phases,) the law's threshold Shields number [-]
-    bed_load_slope: np.ndarray  # (n_phases,) 1 / tan(phi): the bed slope's share of the bed load (E7) [-]
     rho_w: float  # density of the eroding water [kg/m^3]
     nu_w: float  # its kinematic viscosity [m^2/s]
 
@@ -495,7 +492,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
     for m in mats:
         e = m.erosion
         if e is None:
-            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0)
+            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0)
         else:
             d, rho_g = e.grain_diameter, m.grain_density
             theta_c = (
@@ -504,22 +501,18 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 else e.critical_shields
             )
             rest = math.sqrt(theta_c * (rho_g / rho_w - 1.0) * g * d) if e.rest_speed == "auto" else e.rest_speed
-            a, theta_law = BED_LOAD_LAWS.get(e.bed_load, (0.0, 0.0))
             row = (
                 1,
                 d,
                 (rho_g - rho_w) * g * d,
                 e.nikuradse_roughness,
                 1 if e.shear_velocity == "depth_averaged" else 0,
-                theta_c if a == 0.0 else math.inf,  # with a bed load (E7) no grain is freed by E3
+                theta_c,
                 0.0 if isinstance(e.mobile_depth, str) else float(e.mobile_depth),
                 sheet_coefficient(m),
                 rest,
                 0 if e.drag == "none" else 1,
                 m.solid_fraction,
-                a * math.sqrt((rho_g / rho_w - 1.0) * g * d**3) / m.solid_fraction,
-                theta_law,
-                1.0 / math.tan(math.radians(m.friction_angle)) if a > 0.0 else 0.0,
             )
         for k, val in zip(cols, row):
             cols[k].append(val)

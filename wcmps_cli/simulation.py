@@ -164,7 +164,6 @@ class Snapshot:
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # codes.CgStat
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # codes.Energy
     momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # codes.Momentum, the (N_MOMENTUM, 2, 2) array flat
-    bed_area: tuple[float, ...] = ()  # the bed load's ledger per strip (model E7; () without a bed load)
 
 
 class Simulation:
@@ -212,8 +211,6 @@ class Simulation:
         sim.wk.cg_stats[:] = snap.cg_stats
         sim.wk.energy[:] = snap.energy
         sim.wk.momentum.flat[:] = snap.momentum
-        if snap.bed_area:
-            sim.wk.bed_area[:] = snap.bed_area
         sim._cg_unconverged = int(snap.cg_stats[CgStat.UNCONVERGED])
         return sim
 
@@ -236,7 +233,6 @@ class Simulation:
             cg_stats=tuple(self.wk.cg_stats.tolist()),
             energy=tuple(self.wk.energy.tolist()),
             momentum=tuple(self.wk.momentum.ravel().tolist()),
-            bed_area=tuple(self.wk.bed_area.tolist()),
         )
 
     def _compile(self) -> float:
@@ -360,7 +356,6 @@ class Simulation:
             cg_stats=self.wk.cg_stats,
             energy=self.wk.energy,
             momentum=self.wk.momentum,
-            bed_area=self.wk.bed_area,
         )
         self.wk.builds[0] = builds  # the count of neighbour builds goes on (a step reuses sums only within a call)
 

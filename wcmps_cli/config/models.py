@@ -176,16 +176,6 @@ class Erosion(Strict):
         description="apply that bed shear stress rho_w u*^2 between the lowest water particle and the surface grain "
         "of each strip (a wall function for the turbulent shear the resolved laminar water does not carry)",
     )
-    bed_load: Literal["none", "meyer_peter_mueller", "wong_parker", "wilson"] = Field(
-        "none",
-        description="a sub-grid bed load (model E7): the bed is held whole and carries, between its vertical strips, "
-        "the grain flux of a transport law at each strip's Shields number (Meyer-Peter & Mueller 1948: Phi = "
-        "8 (theta - 0.047)^1.5; Wong & Parker 2006: Phi = 3.97 (theta - 0.0495)^1.5; Wilson 1966 for sheet flow at "
-        "high bed shear: Phi = 12 (theta - 0.047)^1.5); a strip that has lost half a "
-        "spacing of bed gives its surface grain to the strip that has gained most, in exchange for the water "
-        "particle on that strip's bed (an Exner balance in whole particles).  The mobile layer (E3) is then off; "
-        "none: the bed moves as particles (E3)",
-    )
     drag: Literal["none", "di_felice"] = Field(
         "none",
         description="interphase drag on the grains in suspension (above the bed surface) from the water around them "
@@ -266,10 +256,6 @@ class Material(Strict):
         if self.erosion is not None and self.erosion.mobile_depth == "coulomb" and self.friction_angle is None:
             raise ValueError(
                 "erosion.mobile_depth: coulomb needs the bed's friction (a yield_stress friction_angle, or mu(I))"
-            )
-        if self.erosion is not None and self.erosion.bed_load != "none" and self.friction_angle is None:
-            raise ValueError(
-                "erosion.bed_load needs the bed's friction for its slope term (a yield_stress friction_angle, or mu(I))"
             )
         return self
 

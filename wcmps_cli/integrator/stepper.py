@@ -48,7 +48,6 @@ from ..physics.bed_mobility import (
     add_bed_shear,
     bed_shields_number,
     bed_surface_normals,
-    exchange_bed_load,
     hold_resting_bed,
     hold_rows,
     keep_ghost_flags,
@@ -221,8 +220,6 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
             collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk)
         if plan.shifting:  # positions only: momentum and kinetic energy unchanged (model M8)
             shifting_term(x, phase, n_mat, n_press, dt, prm, wk)
-        if plan.bed_load:  # the bed load's Exner balance (E7; positions only)
-            bed_load_term(x, v, stress, kind, phase, dt, gx, gy, prm, wk)
         # clock, guards, gate
         clock[0] = t_stop if lands else t + dt
         clock[1] = dt
@@ -314,21 +311,6 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
         er.sheet_coefficient, er.rest_speed, wk.strip_bed_top, wk.strip_theta, wk.held, wk.stood,
     )  # fmt: skip
     still_rows(wk.stood, wk.kept, wk.nbr, wk.nbr_count, n_press, wk.still, wk.calm)
-
-
-@njit(cache=True, inline="always")
-def bed_load_term(x, v, stress, kind, phase, dt, gx, gy, prm, wk):
-    """The sub-grid bed load's flux between the strips of this step's bed, and the exchanges of surface grains and
-    water particles it calls for (model E7); the rows are rebuilt at the next step when a particle was moved."""
-    er = prm.erosion
-    lift, exchanges = exchange_bed_load(
-        x, v, stress, phase, prm.eos.rho0, prm.lattice.dl, gx, gy, dt, prm.grid.period, er.bed_load_rate,
-        er.bed_load_threshold, er.bed_load_slope, int(math.ceil(prm.lattice.re / prm.lattice.dl)), wk.strip_pair,
-        wk.strip_theta, wk.strip_shear, wk.strip_bed_top, wk.bed_area, kind, wk.strip_start, wk.strip_order, 3.0,
-    )  # fmt: skip
-    wk.energy[Energy.BED_LOAD] += lift
-    if exchanges > 0:
-        wk.rebuild[0] = True
 
 
 # --------------------------------------------------------------------------- 2-3. rheology

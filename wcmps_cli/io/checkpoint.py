@@ -67,7 +67,6 @@ class Checkpoint:
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # implicit-solver statistics (codes.CgStat)
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # the energy budget of the run so far (codes.Energy)
     momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # its momentum budget (codes.Momentum, flat)
-    bed_area: tuple[float, ...] = ()  # the bed load's ledger per strip (model E7)
     wcmps_version: str = __version__
     path: Path | None = None
 
@@ -88,7 +87,6 @@ class Checkpoint:
             cg_stats=tuple(snap.cg_stats),
             energy=tuple(snap.energy),
             momentum=tuple(snap.momentum),
-            bed_area=tuple(snap.bed_area),
         )
 
     def snapshot(self) -> Snapshot:
@@ -104,7 +102,6 @@ class Checkpoint:
             cg_stats=tuple(self.cg_stats),
             energy=tuple(self.energy),
             momentum=tuple(self.momentum),
-            bed_area=tuple(self.bed_area),
         )
 
 
@@ -165,8 +162,6 @@ def write_checkpoint(path: Path, ck: Checkpoint) -> Path:
             run.attrs["cg_stats"] = json.dumps(list(ck.cg_stats))
             run.attrs["energy"] = json.dumps(list(ck.energy))
             run.attrs["momentum"] = json.dumps(list(ck.momentum))
-            if ck.bed_area:
-                run.attrs["bed_area"] = json.dumps(list(ck.bed_area))
             f.flush()
     return path
 
@@ -242,7 +237,6 @@ def _read_content(path: Path, f: h5py.File, version: int) -> tuple[Checkpoint, t
         cg_stats=tuple(json.loads(run["cg_stats"])) if "cg_stats" in run else (0.0, 0.0, 0.0, 0.0),
         energy=_slots(json.loads(run["energy"]) if "energy" in run else [], N_ENERGY),
         momentum=_slots(json.loads(run["momentum"]) if "momentum" in run else [], N_MOMENTUM_VALUES),
-        bed_area=tuple(json.loads(run["bed_area"])) if "bed_area" in run else (),
         wcmps_version=str(f.attrs["wcmps_version"]),
         path=path,
     )
