@@ -175,6 +175,7 @@ def study_row(r: StudyRun, s: dict) -> dict:
         **({"mean_cg_iterations": s["implicit_solver"]["mean_cg_iterations"]} if "implicit_solver" in s else {}),
         **s.get("metrics", {}),
         **st.skipped_column(s),
+        **st.energy_columns(s),
         **s.get("health", {}),
     }
 

@@ -369,3 +369,11 @@ def test_a_study_table_marks_the_metrics_a_run_left_out():
     assert rows[1]["metrics_skipped"] == "front_*_martin_moyce"
     table = markdown_table(rows, ["run", "front_rms_martin_moyce", "other"])
     assert table.splitlines()[2:] == ["| high | 0.05 |  |", "| low | skipped |  |"]
+
+
+def test_energy_columns_give_the_numerical_share_only_where_the_run_dissipated():
+    from wcmps_cli.analysis.study import NUMERICAL_SHARE, energy_columns
+
+    assert energy_columns({"energy": {"shares": {"numerical": 0.158, "viscous": 0.97}}}) == {NUMERICAL_SHARE: 0.158}
+    assert energy_columns({"energy": {"shares": {}}}) == {}  # nothing dissipated: no shares
+    assert energy_columns({}) == {}  # a summary without a budget

@@ -47,6 +47,7 @@ def table_rows(summaries: list[dict], selfconv: list[dict]) -> list[dict]:
         }
         row.update(s["metrics"])
         row.update(skipped_column(s))
+        row.update(energy_columns(s))
         row.update(sc)
         rows.append(row)
     return rows
@@ -59,6 +60,17 @@ def skipped_column(summary: dict) -> dict[str, str]:
     """``{"metrics_skipped": "pattern; pattern"}`` of a run's summary (empty when it left nothing out)."""
     skipped = summary.get(SKIPPED) or {}
     return {SKIPPED: "; ".join(skipped)} if skipped else {}
+
+
+NUMERICAL_SHARE = "numerical_dissipation_share"  # the column of the energy budget's numerical share
+
+
+def energy_columns(summary: dict) -> dict[str, float]:
+    """``{"numerical_dissipation_share": ...}``: the part of the energy a run dissipated that went to its numerical
+    terms (artificial viscosity, bulk viscosity, collisions; ``energy.shares.numerical`` of its summary), so that a
+    study's table shows it beside the error; empty where the run dissipated nothing."""
+    share = (summary.get("energy") or {}).get("shares", {}).get("numerical")
+    return {NUMERICAL_SHARE: share} if share is not None else {}
 
 
 def cell(row: dict, column: str, fmt) -> str:
