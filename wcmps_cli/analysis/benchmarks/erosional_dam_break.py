@@ -567,7 +567,8 @@ class ErosionalDamBreakProbe(Probe):
             ax.set_ylim(*self._profile_heights())
             ax.set_ylabel("y [m]")
             ax.set_title(f"t = {t:.3g} s", fontsize=8)
-        axes[0].legend(fontsize=7, ncol=2, loc="upper right")  # the air above the downstream bed
+        if keys:  # else no profile was taken yet (a run shorter than the first profile time)
+            axes[0].legend(fontsize=7, ncol=2, loc="upper right")  # the air above the downstream bed
         d = self.series()
         ax = axes[-1]
         ax.plot(d["t"], d["front_x"], "k-", label="front - x_gate")
