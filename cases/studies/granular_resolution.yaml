@@ -2,8 +2,10 @@
 # alpha = 0.05): the Lajeunesse collapse (a = 0.6; R = 1.8 a = 1.08 within 10 %, H_f/H_i >= 0.95, R within 3 %
 # from dl to dl/2, numerical terms under 10 % of the energy dissipated) and the sand's 45 deg wedge of
 # granular_rest_sand.yaml (mu_s = tan 32 deg; it should stop within 3 deg of 32 deg), at 2.5, 1.25 and 0.625 mm.
-# Measured (session 18, 1 thread each; docs/numerics.md, "Artificial viscosity"): the collapse R = 1.030 / 1.119 /
-# 1.159, numerical share 15.8 / 10.0 / 6.3 % (1,792 / 5,472 / 18,592 particles, 8 / 61 / 468 s); the wedge ends
+# Measured (session 18, 1 thread each; docs/numerics.md, "The collapse's convergence"): the collapse R = 1.030 / 1.119 /
+# 1.159 and runout_R_grain_layer (the deposit thicker than a grain) 1.075 / 0.975 / 0.981, numerical share
+# 15.8 / 10.0 / 6.3 % (1,792 / 5,472 / 18,592 particles, 8 / 61 / 468 s); at 0.3125 mm (not here: 69 min) R = 1.338,
+# carried out by a film thinner than a grain, and the grain layer 1.016; the wedge ends
 # -5.21 / -3.29 / -2.63 deg from 32 deg (1,577 / 4,726 / 15,836 particles, 20 / 154 / 1,415 s).
 # Run: wcmps study cases/studies/granular_resolution.yaml --workers 2   (~25 min on 2 cores)
 study: granular_resolution
@@ -34,4 +36,4 @@ variants:
     set: [materials.beads.rheology.mu_s=0.625, materials.beads.rheology.mu_2=0.90,
           materials.beads.rheology.grain_diameter=0.0005,
           "geometry.blocks.0.polygon=[[0.0, 0.0], [0.1, 0.0], [0.0, 0.1]]", "domain.hi=[0.25, 0.11]", numerics.dl=0.000625]
-columns: [runout_R, final_height_over_Hi, numerical_dissipation_share, slope_deg_final, slope_minus_friction_deg]
+columns: [runout_R, runout_R_grain_layer, final_height_over_Hi, numerical_dissipation_share, slope_deg_final, slope_minus_friction_deg]

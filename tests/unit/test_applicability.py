@@ -155,6 +155,28 @@ def test_a_taller_granular_column_is_scored_against_the_laws_at_its_own_aspect_r
     assert m["final_height_error_lajeunesse"] == pytest.approx(abs(0.18 - h_law) / h_law)
 
 
+def test_the_grain_layer_runout_ends_where_the_deposit_is_no_thicker_than_a_grain():
+    """A deposit 2 grains thick to x = 0.2 m, then a film of half a grain to 0.24 m and a stray grain pile at
+    0.28 m: runout_R follows the particles (here the series' front), runout_R_grain_layer stops at 0.2 m."""
+    case = load_case(COLLAPSE, ["numerics.dl=0.0005"])
+    probe = make_probe(case)
+    d = probe.grain_d
+    assert d == case.materials["beads"].rheology.grain_diameter
+    x = 0.5 * (probe.edges[1:] + probe.edges[:-1])
+    h = np.where(x < 0.2, 2 * d, np.where(x < 0.24, 0.5 * d, 0.0))
+    h[np.argmin(abs(x - 0.28))] = 3 * d  # beyond the film: not part of the deposit followed from the back wall
+    probe.final = h
+    assert probe.layer_edge(h, d) == pytest.approx(0.2, abs=1e-12)
+    m = collapse_metrics(probe, 0.1, 0.06, runout=1.4)
+    assert m["runout_R"] == pytest.approx(1.4)
+    assert m["runout_R_grain_layer"] == pytest.approx(1.0)
+    no_grains = load_case(
+        COLLAPSE,
+        ["materials.beads.rheology={model: herschel_bulkley, consistency: 1.0, yield_stress: {friction_angle: 22.0}}"],
+    )
+    assert "runout_R_grain_layer" not in collapse_metrics(make_probe(no_grains), 0.1, 0.06, runout=1.4)
+
+
 def test_a_granular_column_whose_gate_is_not_at_its_face_has_no_law():
     case = load_case(COLLAPSE, ["geometry.blocks.0.hi=[0.06, 0.06]"])  # the gate stays at x = 0.1
     probe = make_probe(case)

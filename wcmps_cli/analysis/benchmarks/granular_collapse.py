@@ -75,7 +75,10 @@ class GranularCollapseProbe(Probe):
       k in ``profile_times`` (columns ``h_T<k>``) and at the last sample (``h_final``);
     - ``granular_collapse.png``: the profiles in units of L_i and (x_f - L_i)/L_i, h_max/H_i vs t/Tc.
 
-    Metrics: R = (L_f - L_i)/L_i and its error against Lajeunesse (2005) 1.8a and Lube (2005) 1.2a,
+    Metrics: R = (L_f - L_i)/L_i and its error against Lajeunesse (2005) 1.8a and Lube (2005) 1.2a;
+    ``runout_R_grain_layer``, R of the deposit thicker than one grain diameter (for a rheology with grains): at a
+    spacing finer than the grains a film thinner than a grain spreads ahead of the deposit, which a bed of real
+    grains cannot form, and that film moves the extent of the particles;
     H_f/H_i and its error against H_f = H_i (Lajeunesse, a < 0.7), read from
     ``granular_collapse_scaling_laws.csv``; the stopping time (from then on the front stays within
     dl/2 of its final position) in units of Tc = sqrt(H_i/g); the front and maximum speeds at the end.
@@ -100,6 +103,9 @@ class GranularCollapseProbe(Probe):
         self.targets = [T * self.tc for T in self.cfg.profile_times]
         self.profiles: dict[str, np.ndarray] = {}
         self.final = np.zeros(self.edges.size - 1)
+        col, _ = find_column(case)
+        rheology = case.materials[col.block.material].rheology if col is not None else None
+        self.grain_d = getattr(rheology, "grain_diameter", None)  # [m]; None for a law without grains
 
     def state_dict(self) -> dict:
         return {**super().state_dict(), "final": self.final, **self.profiles}
@@ -115,6 +121,13 @@ class GranularCollapseProbe(Probe):
         h = np.zeros(self.edges.size - 1)
         np.maximum.at(h, k, x[:, 1] + 0.5 * self.dl - self.y0)
         return h
+
+    def layer_edge(self, h: np.ndarray, thickness: float) -> float:
+        """x [m] from the back wall where the layer h(x) of :meth:`surface`, followed from the back wall, first
+        is no thicker than ``thickness`` [m]: the deposit's edge, the film beyond it left out."""
+        thin = np.nonzero(h <= thickness)[0]
+        k = int(thin[0]) if thin.size else h.size
+        return float(self.edges[k] - self.x0)
 
     def sample(self, t: float, s: ParticleState) -> None:
         m = s.kind < N_MATERIAL_KINDS
@@ -190,6 +203,8 @@ class GranularCollapseProbe(Probe):
             if k < d["t"].size:
                 at_profiles[f"runout_R_T{T:g}"] = float((d["front_x"][k] - li) / li)
         out = {"aspect_ratio": a, "runout_R": r, **at_profiles}
+        if self.grain_d is not None:
+            out["runout_R_grain_layer"] = (self.layer_edge(self.final, self.grain_d) - li) / li
         laj, lube = self.applies(RUNOUT_LAJ), self.applies(RUNOUT_LUBE)
         r_laj, r_lube = scaling_law("Lajeunesse2005", "R", a), scaling_law("Lube2005", "R", a)
         if laj:
