@@ -97,13 +97,13 @@ class GranularCollapseProbe(Probe):
                 "granular_collapse analysis: the scene has no rectangular block to take the column from; "
                 "give analysis.column_length and analysis.column_height"
             )
-        self._check_laws(case)
+        col, problems = find_column(case)
+        self._check_laws(case, col, problems)
         self.tc = math.sqrt(self.hi / self.g)
         self.edges = np.arange(self.x0, case.domain.hi[0] + 0.5 * self.dl, self.dl)
         self.targets = [T * self.tc for T in self.cfg.profile_times]
         self.profiles: dict[str, np.ndarray] = {}
         self.final = np.zeros(self.edges.size - 1)
-        col, _ = find_column(case)
         rheology = case.materials[col.block.material].rheology if col is not None else None
         self.grain_d = getattr(rheology, "grain_diameter", None)  # [m]; None for a law without grains
 
@@ -157,9 +157,10 @@ class GranularCollapseProbe(Probe):
             ),
         }
 
-    def _check_laws(self, case: Case) -> None:
-        """Skip the laws that do not hold for this scene (its form, or its aspect ratio outside a law's range)."""
-        col, problems = find_column(case)
+    def _check_laws(self, case: Case, col, problems: list[str]) -> None:
+        """Skip the laws that do not hold for this scene (its form, or its aspect ratio outside a law's range);
+        ``col, problems``: :func:`~wcmps_cli.analysis.applicability.find_column` of the case."""
+        problems = list(problems)
         if col is not None and case.materials[col.block.material].friction_angle is None:
             problems.append(f"the material of {col.where} has no friction angle")
         gate = case.geometry.gate
