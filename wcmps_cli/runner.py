@@ -64,23 +64,19 @@ class Run:
         self.energy = EnergyBudget(self.sim)
         self.momentum = MomentumBudget(self.sim)
         self.gauges = GaugeSet(self.case)
+        # what the run records beside its probe, each under its own PREFIX in a checkpoint's probe state
+        self.recorders = (self.health, self.energy, self.momentum, *((self.gauges,) if self.gauges else ()))
         stored = checkpoint.probe_state if checkpoint is not None else {}
-        if stored:
-            self.health.load_state_dict(stored)
-            self.energy.load_state_dict(stored)
-            self.momentum.load_state_dict(stored)
-            self.gauges.load_state_dict(stored)
+        for r in self.recorders if stored else ():
+            r.load_state_dict(stored)
         interval = self.case.output.sample_interval
         if self.probe is not None:
             if stored:
                 mine = (HealthMonitor.PREFIX, EnergyBudget.PREFIX, MomentumBudget.PREFIX, GaugeSet.PREFIX)
                 self.probe.load_state_dict({k: a for k, a in stored.items() if not k.startswith(mine)})
             self.sim.add_schedule("sample", interval, self._sample)
-        self.sim.add_schedule("health", interval, self.health.sample)
-        self.sim.add_schedule("energy", interval, self.energy.sample)
-        self.sim.add_schedule("momentum", interval, self.momentum.sample)
-        if self.gauges:
-            self.sim.add_schedule("gauges", interval, self.gauges.sample)
+        for r in self.recorders:
+            self.sim.add_schedule(r.PREFIX.rstrip("."), interval, r.sample)
 
     def _sample(self, sim: Simulation) -> None:
         if self.probe.fields:
@@ -104,10 +100,7 @@ class Run:
         """A checkpoint of the run now (a restart point of the simulation, with the probe's rows)."""
         arrays = {
             **(self.probe.state_dict() if self.probe is not None else {}),
-            **self.health.state_dict(),
-            **self.energy.state_dict(),
-            **self.momentum.state_dict(),
-            **(self.gauges.state_dict() if self.gauges else {}),
+            **{k: a for r in self.recorders for k, a in r.state_dict().items()},
         }
         return Checkpoint.of(self.sim.snapshot(), arrays)
 
