@@ -84,9 +84,6 @@ def test_study_writes_tables_and_run_folders_and_keeps_finished_runs(study_path,
         assert summary["status"] == "completed" and summary["simulated_time"] == pytest.approx(0.02)
         assert (out / r["run"] / "case.yaml").is_file() and list_checkpoints(out / r["run"] / "checkpoints")
         assert summary["step_plan"]["codes"]["viscous"] == "uniform"
-        # the energy budget's numerical share is a column where the run dissipated energy (this one, 0.02 s from
-        # rest, has not yet: no shares, no column)
-        assert r.get("numerical_dissipation_share") == summary["energy"]["shares"].get("numerical")
     assert rows[1]["steps"] > rows[0]["steps"]  # half the CFL number: more steps
     assert json.loads((out / "study.json").read_text()) == json.loads(json.dumps(rows))
     with (out / "study.csv").open() as f:

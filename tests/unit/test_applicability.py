@@ -399,3 +399,20 @@ def test_energy_columns_give_the_numerical_share_only_where_the_run_dissipated()
     assert energy_columns({"energy": {"shares": {"numerical": 0.158, "viscous": 0.97}}}) == {NUMERICAL_SHARE: 0.158}
     assert energy_columns({"energy": {"shares": {}}}) == {}  # nothing dissipated: no shares
     assert energy_columns({}) == {}  # a summary without a budget
+
+
+def test_both_study_tables_carry_the_numerical_share():
+    """The variant table (studies.study_row) and the resolution table (analysis.study.table_rows) take the column
+    from a run's summary."""
+    from wcmps_cli.analysis.study import NUMERICAL_SHARE, table_rows
+    from wcmps_cli.studies import StudyRun, study_row
+
+    summary = {
+        "dl": 0.0025, "particles": {"total": 100}, "steps": 10, "mean_dt": 1e-4, "wall_seconds": 1.0,
+        "particle_steps_per_second": 1e3, "status": "completed", "metrics": {"runout_R": 1.0},
+        "time_step": {"mean_dt": 1e-4, "viscous_limited_fraction": 0.0},
+        "energy": {"shares": {"numerical": 0.158}},
+    }  # fmt: skip
+    run = StudyRun("a", "a", "a", load_case(COLLAPSE))
+    assert study_row(run, summary)[NUMERICAL_SHARE] == 0.158
+    assert table_rows([summary], [{}])[0][NUMERICAL_SHARE] == 0.158
