@@ -9,8 +9,12 @@
 # mu0 = 1.5 Pa s, m = 50 s, mu_max = 100 Pa s) is the variant paper_viscous of cases/studies/collapse_models.yaml.
 # Reference: R = (L_f - L_i)/L_i = 1.8 a (Lajeunesse 2005), 1.2 a (Lube 2005) as the lower edge;
 # H_f = H_i for a < 0.7; Tc = sqrt(H_i/g) = 0.078 s (granular_collapse_scaling_laws.csv, docs/validation.md 3.5).
-# Run: wcmps run cases/granular_collapse_lajeunesse2005.yaml  (dl = 2.5 mm: 960 grains, ~1,800 particles,
-#      ~11,000 steps, ~30 s on one thread)
+# Spacing (session 19): dl = 1.25 mm, the coarsest at which the numerical terms (artificial viscosity, collisions,
+# pressure) take under 10 % of the energy dissipated: 16.6 / 7.0 / 4.2 % at 2.5 / 1.25 / 0.625 mm, R = 0.966 / 1.090 /
+# 1.179, R of the layer thicker than a grain 0.975 / 0.950 / 0.969 (cases/studies/granular_resolution.yaml).  R of
+# the particles' extent is not converged: a tip one particle thick, thinner than a grain, runs on (docs/numerics.md).
+# Run: wcmps run cases/granular_collapse_lajeunesse2005.yaml  (dl = 1.25 mm: 5,472 particles, ~70 s on one thread;
+#      --set numerics.dl=0.0025 for a 10 s look)
 name: granular_collapse_lajeunesse2005
 description: Dry granular collapse a = 0.6, glass beads, Lajeunesse et al. (2005) / Jafari Nodoushan et al. (2016)
 domain: {lo: [0.0, 0.0], hi: [0.3, 0.1]}
@@ -34,7 +38,7 @@ geometry:
     - {name: column, material: beads, lo: [0.0, 0.0], hi: [0.1, 0.06]}
   gate: {x: 0.1, bottom: 0.0, height: 0.08, lift_speed: 1.0, start_time: 0.0}
 numerics:
-  dl: 0.0025
+  dl: 0.00125
   re_over_dl: 3.1
   c0: auto               # 10 sqrt(2 g H_i) = 10.9 m/s
   cfl: 0.2

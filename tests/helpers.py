@@ -145,3 +145,12 @@ def brute_force_rows(x: np.ndarray, r: float) -> tuple[np.ndarray, np.ndarray]:
         nbr[i, : len(s)] = sorted(s)
         cnt[i] = len(s)
     return nbr, cnt
+
+
+# issue 22's second material: a sand at 32 deg (cases/studies/granular_rest_sand.yaml), a 45 deg wedge 0.1 m high
+SAND = [
+    "materials.beads.rheology.mu_s=0.625",
+    "materials.beads.rheology.mu_2=0.90",
+    "materials.beads.rheology.grain_diameter=0.0005",
+]
+SAND_WEDGE = SAND + ["geometry.blocks.0.polygon=[[0.0, 0.0], [0.1, 0.0], [0.0, 0.1]]", "domain.hi=[0.25, 0.11]"]

@@ -303,6 +303,22 @@ def artificial_viscosity_alpha(case: Case) -> float:
     return max(artificial_viscosity_alphas(case))
 
 
+def hydrostatic_smoothing(case: Case) -> bool:
+    """``numerics.effective_pressure_smoothing`` with ``auto`` resolved: the hydrostatic form of Eq. 20 in a scene
+    without a Newtonian fluid, the kernel form with one.
+
+    Measured (docs/numerics.md, "The surface grains' pressure", session 19; dl = 2.5 mm, kernel -> hydrostatic): the
+    sand's 45 deg wedge stops 4.4 +- 0.8 deg below its 32 deg (three time steps) -> 0.8 +- 0.1 deg above, the heaps at
+    15 deg move 0.69-0.86 dl at most -> 0.24 dl, the beads' 35 deg heap ends 1.6 deg below 20.9 deg -> 1.2 deg above;
+    the collapse's numerical share at 1.25 mm 10.0 -> 7.0 %.  The erosional scenes keep the kernel form, in which
+    their benchmarks were measured.
+    """
+    mode = case.numerics.effective_pressure_smoothing
+    if mode != "auto":
+        return mode == "hydrostatic"
+    return not any(isinstance(m.rheology, Newtonian) for m in case.materials.values())
+
+
 def surface_pressure_phases(case: Case) -> np.ndarray:
     """(n_phases,) 1.0 for each material whose free-surface particles carry the weight of the layer above them
     (model M10), 0.0 for p = 0 at their centres (Eq. 15): ``numerics.free_surface_pressure`` with ``auto`` resolved.
@@ -401,7 +417,7 @@ def from_case(case: Case) -> Params:
                 & (nu_corrected <= 0.0)
             ).astype(np.int64),
             grain_share=np.array([asks_grain_share(m) for m in mats], np.int64),
-            hydrostatic_smoothing=num.effective_pressure_smoothing == "hydrostatic",
+            hydrostatic_smoothing=hydrostatic_smoothing(case),
         ),
         erosion=erosion,
         walls=Walls(

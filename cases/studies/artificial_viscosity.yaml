@@ -11,6 +11,9 @@ study: artificial_viscosity
 description: >
   The Lajeunesse collapse with the Laplacian, corrected and bulk artificial viscosity at two spacings: runout,
   final height and the share of the energy the numerical terms take.
+# Pinned to the spacing and the p' smoothing its figures were measured with (session 19 moved the case to
+# dl = 1.25 mm and dry scenes to the hydrostatic smoothing of Eq. 20).
+set: [numerics.dl=0.0025, numerics.effective_pressure_smoothing=kernel]
 base: ../granular_collapse_lajeunesse2005.yaml
 resolutions: [0.0025, 0.00125]
 variants:

@@ -12,6 +12,9 @@ study: collapse_models
 description: >
   The Lajeunesse collapse at the shipped resolution with six representations of the beads: runout, final height,
   runout at T = 1, 2, 3 and the stopping time against the scaling laws.
+# Pinned to the spacing and the p' smoothing its figures were measured with (session 19 moved the case to
+# dl = 1.25 mm and dry scenes to the hydrostatic smoothing of Eq. 20).
+set: [numerics.dl=0.0025, numerics.effective_pressure_smoothing=kernel]
 base: ../granular_collapse_lajeunesse2005.yaml
 variants:
   - name: paper_viscous

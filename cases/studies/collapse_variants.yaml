@@ -11,6 +11,9 @@ study: collapse_variants
 description: >
   The Lajeunesse collapse (a = 0.6, dl = 2.5 mm) with the paper's model and one of its choices changed at a time,
   then the effective pressure and the viscosity mean changed on the shipped mu(I) elastic model.
+# Pinned to the spacing and the p' smoothing its figures were measured with (session 19 moved the case to
+# dl = 1.25 mm and dry scenes to the hydrostatic smoothing of Eq. 20).
+set: [numerics.dl=0.0025, numerics.effective_pressure_smoothing=kernel]
 base: ../granular_collapse_lajeunesse2005.yaml
 variants:
   - name: paper

@@ -7,6 +7,9 @@
 # 15.8 / 10.0 / 6.3 % (1,792 / 5,472 / 18,592 particles, 8 / 61 / 468 s); at 0.3125 mm (not here: 69 min) R = 1.338,
 # carried out by a film thinner than a grain, and the grain layer 1.016; the wedge ends
 # -5.21 / -3.29 / -2.63 deg from 32 deg (1,577 / 4,726 / 15,836 particles, 20 / 154 / 1,415 s).
+# Session 19, with the hydrostatic smoothing of Eq. 20 (the dry default now; docs/numerics.md, "The surface grains'
+# pressure"): R = 0.966 / 1.090 / 1.179, the grain layer 0.975 / 0.950 / 0.969, numerical share 16.6 / 7.0 / 4.2 %
+# (9 / 68 / 589 s); the wedge +0.8 deg at 2.5 mm.  The collapse's shipped spacing is now 1.25 mm.
 # Run: wcmps study cases/studies/granular_resolution.yaml --workers 2   (~25 min on 2 cores)
 study: granular_resolution
 description: >
@@ -15,6 +18,7 @@ description: >
 variants:
   - name: collapse_2.5mm
     base: ../granular_collapse_lajeunesse2005.yaml
+    set: [numerics.dl=0.0025]
   - name: collapse_1.25mm
     base: ../granular_collapse_lajeunesse2005.yaml
     set: [numerics.dl=0.00125]

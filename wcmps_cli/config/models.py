@@ -536,12 +536,13 @@ class Numerics(Strict):
         "Newtonian fluids with the summation density, zero for every other material (docs/numerics.md, 'The "
         "surface layer's weight')",
     )
-    effective_pressure_smoothing: Literal["kernel", "hydrostatic"] = Field(
-        "kernel",
+    effective_pressure_smoothing: Literal["auto", "kernel", "hydrostatic"] = Field(
+        "auto",
         description="the dynamic p' (Eq. 20): kernel = sum_j p_j W_ij / sum_j W_ij over every neighbour (the paper); "
         "hydrostatic = over material neighbours only, each p_j carried to the particle's height along the pair's "
         "hydrostatic gradient, p_j - rho_ij g.r_ij (exact for a material at rest where the stencil is cut, blind to "
-        "the wall rows' pressure)",
+        "the wall rows' pressure); auto = hydrostatic in a scene without a Newtonian fluid (dry granular matter), "
+        "kernel with one (docs/numerics.md, 'The surface grains' pressure')",
     )
     density: Literal["summation", "continuity"] = Field(
         "summation",
