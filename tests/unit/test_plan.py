@@ -403,3 +403,22 @@ def test_a_material_may_set_its_own_artificial_viscosity():
     assert plan_of(EROSIONAL, own).artificial_viscosity == ArtificialViscosity.MIXED  # the water keeps its own
     with pytest.raises(Exception, match="artificial_viscosity"):
         load_case(EROSIONAL, ["materials.pvc_bed.artificial_viscosity=2.0"])
+
+
+@pytest.mark.parametrize(
+    "path, overrides, hydrostatic",
+    [
+        (COLLAPSE, [], True),  # dry granular: auto -> hydrostatic
+        (COLLAPSE, ["numerics.effective_pressure_smoothing=kernel"], False),
+        (EROSIONAL, [], False),  # a Newtonian fluid in the scene: auto -> kernel (the erosional figures' form)
+        (EROSIONAL, ["numerics.effective_pressure_smoothing=hydrostatic"], True),
+    ],
+)
+def test_effective_pressure_smoothing_auto_is_hydrostatic_only_without_a_fluid(path, overrides, hydrostatic):
+    from wcmps_cli.integrator.plan import model_notes
+    from wcmps_cli.params import from_case
+
+    case = load_case(path, overrides)
+    assert from_case(case).rheology.hydrostatic_smoothing == hydrostatic
+    noted = any(n.startswith("numerics.effective_pressure_smoothing: hydrostatic (auto") for n in model_notes(case))
+    assert noted == (hydrostatic and not overrides)

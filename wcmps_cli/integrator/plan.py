@@ -31,6 +31,7 @@ from ..params import (
     artificial_viscosity_form,
     asks_grain_share,
     from_case,
+    hydrostatic_smoothing,
     is_viscoplastic,
     surface_pressure_phases,
 )
@@ -346,6 +347,12 @@ def model_notes(case: Case, prm: Params | None = None) -> list[str]:
                 f"numerics.viscous_integration: explicit, and the viscous limit at rest is {ratio:.3g} times below "
                 "the CFL step; implicit (or auto) takes up to that many times fewer steps (model M5)"
             )
+    dynamic = _effective_pressure(case.materials.values()) == EffectivePressure.DYNAMIC
+    if num.effective_pressure_smoothing == "auto" and dynamic and hydrostatic_smoothing(case):
+        notes.append(
+            "numerics.effective_pressure_smoothing: hydrostatic (auto, a scene without a Newtonian fluid): the dynamic "
+            "p' of Eq. 20 over material neighbours carried along rho g; kernel is the paper's form"
+        )
     for name, m in case.materials.items():
         r = m.rheology
         frictional = (isinstance(r, HerschelBulkley) and r.yield_stress.friction_angle > 0) or isinstance(r, MuI)
