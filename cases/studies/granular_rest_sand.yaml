@@ -3,6 +3,9 @@
 # (a 15 deg heap: no grain should move more than dl over 1 s) and relaxing from above it (a 45 deg wedge, 0.1 m high
 # against the back wall: it should stop within 3 deg of 32 deg).  The two spacings of the beads' checks.
 # Measured (session 14, 1 thread, 2-20 s each): docs/numerics.md, "Weighted by how much of the motion is noise".
+# Session 19 (the hydrostatic p' smoothing, now the dry default; 1 thread, 3-43 s each): heaps 0.24 / 0.24 dl at
+# most at 2.5 / 5 mm, the wedge +0.9 / +0.2 deg from 32 deg (with the kernel form: 0.69 / 0.76 dl, -5.2 / -4.1 deg);
+# docs/numerics.md, "The surface grains' pressure".
 # Run: wcmps study cases/studies/granular_rest_sand.yaml --workers 2   (~1 min on 2 cores)
 study: granular_rest_sand
 description: >
