@@ -310,8 +310,10 @@ def hydrostatic_smoothing(case: Case) -> bool:
     Measured (docs/numerics.md, "The surface grains' pressure", session 19; dl = 2.5 mm, kernel -> hydrostatic): the
     sand's 45 deg wedge stops 4.4 +- 0.8 deg below its 32 deg (three time steps) -> 0.8 +- 0.1 deg above, the heaps at
     15 deg move 0.69-0.86 dl at most -> 0.24 dl, the beads' 35 deg heap ends 1.6 deg below 20.9 deg -> 1.2 deg above;
-    the collapse's numerical share at 1.25 mm 10.0 -> 7.0 %.  The erosional scenes keep the kernel form, in which
-    their benchmarks were measured.
+    the collapse's numerical share at 1.25 mm 10.0 -> 7.0 %; the cost: the collapse at 2.5 mm 6 % shorter and the
+    beads' heap at 5 mm 4.0 deg above its angle (kernel: 2.4 below).  The erosional scenes keep the kernel form, in
+    which their benchmarks were measured (Fraccarollo & Capart at 5 mm with the hydrostatic form: front/Ritter at
+    1 s 0.419 against 0.434).
     """
     mode = case.numerics.effective_pressure_smoothing
     if mode != "auto":
