@@ -318,7 +318,12 @@ def hydrostatic_smoothing(case: Case) -> bool:
     mode = case.numerics.effective_pressure_smoothing
     if mode != "auto":
         return mode == "hydrostatic"
-    return not any(isinstance(m.rheology, Newtonian) for m in case.materials.values())
+    return not has_newtonian_fluid(case)
+
+
+def has_newtonian_fluid(case: Case) -> bool:
+    """Some material of the scene is a Newtonian fluid (water): what several ``auto`` numerics choose by."""
+    return any(isinstance(m.rheology, Newtonian) for m in case.materials.values())
 
 
 def surface_pressure_phases(case: Case) -> np.ndarray:

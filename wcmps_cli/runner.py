@@ -67,12 +67,13 @@ class Run:
         # what the run records beside its probe, each under its own PREFIX in a checkpoint's probe state
         self.recorders = (self.health, self.energy, self.momentum, *((self.gauges,) if self.gauges else ()))
         stored = checkpoint.probe_state if checkpoint is not None else {}
-        for r in self.recorders if stored else ():
-            r.load_state_dict(stored)
+        if stored:
+            for r in self.recorders:
+                r.load_state_dict(stored)
         interval = self.case.output.sample_interval
         if self.probe is not None:
-            if stored:
-                mine = (HealthMonitor.PREFIX, EnergyBudget.PREFIX, MomentumBudget.PREFIX, GaugeSet.PREFIX)
+            if stored:  # the rest is the probe's (a checkpoint may hold gauge rows this case no longer has)
+                mine = (*(r.PREFIX for r in self.recorders), GaugeSet.PREFIX)
                 self.probe.load_state_dict({k: a for k, a in stored.items() if not k.startswith(mine)})
             self.sim.add_schedule("sample", interval, self._sample)
         for r in self.recorders:

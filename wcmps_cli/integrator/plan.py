@@ -24,13 +24,14 @@ from ..codes import (
     WallVelocity,
     from_name,
 )
-from ..config.models import Case, HerschelBulkley, MuI, Newtonian
+from ..config.models import Case, HerschelBulkley, MuI
 from ..params import (
     Params,
     artificial_viscosity_alpha,
     artificial_viscosity_form,
     asks_grain_share,
     from_case,
+    has_newtonian_fluid,
     hydrostatic_smoothing,
     is_viscoplastic,
     surface_pressure_phases,
@@ -125,7 +126,7 @@ def gradient_correction(case: Case) -> bool:
     flag = case.numerics.gradient_correction
     if flag != "auto":
         return bool(flag)
-    return any(isinstance(m.rheology, Newtonian) for m in case.materials.values())
+    return has_newtonian_fluid(case)
 
 
 def viscous_limit_ratio(prm: Params) -> float:
