@@ -20,7 +20,7 @@ from .codes import Kernel, Kind, Law, ViscosityMean, from_name
 from .config.models import Case, HerschelBulkley, MuI, Newtonian
 from .geometry.scene import boundary_layers, read_particle_set
 from .operators.weights import divergence_constant, lattice_constants
-from .physics.bed_mobility import SHEET_FLOW, dimensionless_grain_size, van_rijn_critical_shields
+from .physics.bed_mobility import BED_LOAD_LAWS, SHEET_FLOW, dimensionless_grain_size, van_rijn_critical_shields
 from .physics.elasticity import numerical_shear_modulus
 from .physics.interphase_drag import di_felice_drag
 from .physics.rheology import material_viscosity, mean_coefficients
@@ -132,6 +132,10 @@ class Erosion(NamedTuple):
     rest_speed: np.ndarray  # (n_phases,) below it a grain outside the mobile layer rests [m/s]
     drag: np.ndarray  # (n_phases,) int64: 1 where the grains in suspension feel the water's drag (E6)
     phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
+    bed_load_law: np.ndarray  # (n_phases,) int64: 0 none, 1 Phi = a (theta - theta_c)^1.5, 2 the equilibrium sheet (E7)
+    bed_load_rate: np.ndarray  # (n_phases,) law 1: a sqrt((s - 1) g d^3) / phi_s [m^2/s]; 2: d / (phi_s tan phi) [m]
+    bed_load_threshold: np.ndarray  # (n_phases,) the law's threshold Shields number [-]
+    bed_load_slope: np.ndarray  # (n_phases,) 1 / tan(phi): the bed slope's share of the bed load (E7) [-]
     rho_w: float  # density of the eroding water [kg/m^3]
     nu_w: float  # its kinematic viscosity [m^2/s]
 
@@ -506,6 +510,20 @@ def sheet_coefficient(material) -> float:
     return 0.0
 
 
+def bed_load_law(m, g: float, rho_w: float) -> tuple[int, float, float]:
+    """(law, rate, threshold) of material m's bed load (model E7, :func:`~wcmps_cli.physics.bed_mobility.
+    carry_bed_load`): (0, 0, 0) without one; law 1, Phi = a (theta - theta_c)^1.5, rate = a sqrt((s - 1) g d^3) /
+    phi_s [m^2/s of bed]; law 2, the equilibrium sheet, rate = d / (phi_s tan phi) [m], threshold 0."""
+    e = m.erosion
+    if e is None or e.bed_load == "none":
+        return 0, 0.0, 0.0
+    d, phi_s = e.grain_diameter, m.solid_fraction
+    if e.bed_load == "sheet":
+        return 2, d / (phi_s * math.tan(math.radians(m.friction_angle))), 0.0
+    a, theta_c = BED_LOAD_LAWS[e.bed_load]
+    return 1, a * math.sqrt((m.grain_density / rho_w - 1.0) * g * d**3) / phi_s, theta_c
+
+
 def _erosion_tables(mats, g: float) -> Erosion:
     """Per-phase erosion constants (:class:`Erosion`); phases without ``erosion`` get erodes = 0."""
     fluids = [m for m in mats if m.kind == "fluid"]
@@ -515,7 +533,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
     for m in mats:
         e = m.erosion
         if e is None:
-            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0)
+            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0, 0, 0.0, 0.0, 0.0)
         else:
             d, rho_g = e.grain_diameter, m.grain_density
             theta_c = (
@@ -524,23 +542,28 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 else e.critical_shields
             )
             rest = math.sqrt(theta_c * (rho_g / rho_w - 1.0) * g * d) if e.rest_speed == "auto" else e.rest_speed
+            law, rate, theta_law = bed_load_law(m, g, rho_w)
             row = (
                 1,
                 d,
                 (rho_g - rho_w) * g * d,
                 e.nikuradse_roughness,
                 1 if e.shear_velocity == "depth_averaged" else 0,
-                theta_c,
+                theta_c if law == 0 else math.inf,  # with a bed load (E7) no grain is freed by E3
                 0.0 if isinstance(e.mobile_depth, str) else float(e.mobile_depth),
                 sheet_coefficient(m),
                 rest,
                 0 if e.drag == "none" else 1,
                 m.solid_fraction,
+                law,
+                rate,
+                theta_law,
+                1.0 / math.tan(math.radians(m.friction_angle)) if law else 0.0,
             )
         for k, val in zip(cols, row):
             cols[k].append(val)
     arrays = {k: np.array(v, dtype=np.float64) for k, v in cols.items()}
-    for k in ("erodes", "depth_law", "drag"):
+    for k in ("erodes", "depth_law", "drag", "bed_load_law"):
         arrays[k] = arrays[k].astype(np.int64)
     return Erosion(**arrays, rho_w=float(rho_w), nu_w=float(nu_w))
 

@@ -164,6 +164,7 @@ class Snapshot:
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # codes.CgStat
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # codes.Energy
     momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # codes.Momentum, the (N_MOMENTUM, 2, 2) array flat
+    bed_offset: tuple[float, ...] = ()  # each strip's bed moved by the bed load [m] (model E7; () without)
 
 
 class Simulation:
@@ -211,6 +212,8 @@ class Simulation:
         sim.wk.cg_stats[:] = snap.cg_stats
         sim.wk.energy[:] = snap.energy
         sim.wk.momentum.flat[:] = snap.momentum
+        if snap.bed_offset:
+            sim.wk.bed_offset[:] = snap.bed_offset
         sim._cg_unconverged = int(snap.cg_stats[CgStat.UNCONVERGED])
         return sim
 
@@ -233,6 +236,7 @@ class Simulation:
             cg_stats=tuple(self.wk.cg_stats.tolist()),
             energy=tuple(self.wk.energy.tolist()),
             momentum=tuple(self.wk.momentum.ravel().tolist()),
+            bed_offset=tuple(self.wk.bed_offset.tolist()),
         )
 
     def _compile(self) -> float:
@@ -356,6 +360,7 @@ class Simulation:
             cg_stats=self.wk.cg_stats,
             energy=self.wk.energy,
             momentum=self.wk.momentum,
+            bed_offset=self.wk.bed_offset,
         )
         self.wk.builds[0] = builds  # the count of neighbour builds goes on (a step reuses sums only within a call)
 

@@ -47,7 +47,7 @@ def test_the_budget_is_written_to_the_run_folder(tmp_path):
     assert abs(summary["energy"]["closure"]) < 1e-9
     table = np.loadtxt(tmp_path / "run" / "energy.csv", delimiter=",", skiprows=1)
     rows = round(0.02 / case.output.sample_interval) + 1  # one per sample, t = 0 included
-    assert table.shape == (rows, 12) and table[-1, 0] == pytest.approx(0.02)
+    assert table.shape == (rows, 13) and table[-1, 0] == pytest.approx(0.02)
     assert (tmp_path / "run" / "energy.png").stat().st_size > 1000
 
 

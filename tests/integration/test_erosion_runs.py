@@ -74,21 +74,32 @@ def test_a_bed_under_still_water_is_held_and_the_tank_stays_hydrostatic(shear_ve
     assert np.all(run.sim.state.v[sed] == 0.0)
 
 
-def test_restart_of_an_eroding_run_is_bit_identical(tmp_path):
-    """The held state is read from the velocity (u = 0 exactly), so a run continued from a checkpoint repeats the
-    direct run to the bit."""
-    case = load_case(EROSIONAL, ["numerics.dl=0.02", "numerics.end_time=0.1", "analysis.profile_times=[0.1]"])
+BED_LOAD = "materials.pvc_bed.erosion.bed_load=sheet"  # the sub-grid bed load (E7)
+
+
+@pytest.mark.parametrize("bed", ["particles", "bed_load"])
+def test_restart_of_an_eroding_run_is_bit_identical(tmp_path, bed):
+    """The held state is read from the velocity (u = 0 exactly), and the bed load's column offsets travel with the
+    checkpoint, so a run continued from a checkpoint repeats the direct run to the bit."""
+    extra = [BED_LOAD] if bed == "bed_load" else []
+    case = load_case(EROSIONAL, ["numerics.dl=0.02", "numerics.end_time=0.1", "analysis.profile_times=[0.1]", *extra])
     direct, resumed = run_and_resume(case, 0.05, tmp_path / "ck")
     a, b = direct.sim.state, resumed.sim.state
     assert np.array_equal(a.x, b.x) and np.array_equal(a.v, b.v) and np.array_equal(a.p, b.p)
+    np.testing.assert_array_equal(direct.sim.wk.bed_offset, resumed.sim.wk.bed_offset)
+    if extra:
+        assert np.abs(direct.sim.wk.bed_offset).max() > 0.0  # the load did move the bed
 
 
-def test_the_still_rows_reuse_their_sums_without_changing_the_run():
-    """An eroding run is bit-identical to one taken a step per call, where no row sum is ever reused (still_rows)."""
+@pytest.mark.parametrize("bed", ["particles", "bed_load"])
+def test_the_still_rows_reuse_their_sums_without_changing_the_run(bed):
+    """An eroding run is bit-identical to one taken a step per call, where no row sum is ever reused (still_rows);
+    also with the bed load (E7), whose moved grains must not reuse theirs."""
     from wcmps_cli.codes import Status
     from wcmps_cli.integrator.specialise import step_function
 
-    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.15", "output.frame_interval=null"])
+    extra = [BED_LOAD] if bed == "bed_load" else []
+    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.15", "output.frame_interval=null", *extra])
     reused, plain = Run(case).sim, Run(case).sim
 
     def one_step_per_call(clock, t_stop, n_steps):
@@ -105,6 +116,9 @@ def test_the_still_rows_reuse_their_sums_without_changing_the_run():
     reused.run()
     plain.run()
     assert reused.clock.step == plain.clock.step > 1000
-    assert 0.3 < reused.wk.still[: reused.state.n_material].mean() < 1.0  # a large share of the bed was reused
+    floor = 0.2 if extra else 0.3  # the columns the load moves do not stand still, so fewer rows reuse their sums
+    assert floor < reused.wk.still[: reused.state.n_material].mean() < 1.0  # the reuse path did run
+    if extra:
+        assert np.abs(reused.wk.bed_offset).max() > 0.0
     for name in ("x", "v", "p", "stress"):
         np.testing.assert_array_equal(getattr(reused.state, name), getattr(plain.state, name), err_msg=name)

@@ -228,6 +228,7 @@ def test_as_codes_spells_every_field():
         "wall_pressure_from_material": True,  # the default (M11)
         "gradient_correction": False,  # auto: no Newtonian fluid in the scene (M12)
         "interphase_drag": False,  # no eroding bed (E6)
+        "bed_load": False,  # no eroding bed (E7)
     }
     assert set(codes) == set(StepPlan._fields)
 

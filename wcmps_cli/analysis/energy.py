@@ -14,6 +14,8 @@ slots :class:`~wcmps_cli.codes.Energy`); their sum is the change of the kinetic 
   ``collisions``, ``bed_hold`` (grains stopped by the bed-mobility term), ``bed_shear`` (the bed-shear wall
   function's share of ``viscous``: the work of tau_b on the water above the bed and on the surface grains, model E5),
   ``interphase_drag`` (the drag's share of ``viscous``, between the water and the grains in suspension, model E6);
+- ``bed_load_lift``: the potential energy raised by the bed load's exchanges of grains and water (model E7), which
+  move particles without a velocity, so it is not a work of the kinetic energy's split;
 - ``dissipated`` = gravity work - kinetic energy gained, ``closure`` = the budget's residual relative to it;
 - ``shares``: each term's part of ``dissipated``, and ``numerical``: the part of the terms that are not physics
   (artificial viscosity, pressure work with the bulk viscosity, collisions; the Laplacian artificial viscosity is
@@ -42,7 +44,10 @@ TERMS = {  # column -> Energy slot
     "bed_shear": Energy.BED_SHEAR,
     "interphase_drag": Energy.DRAG,
 }
-COLUMNS = ("t", "kinetic", "potential_released", *TERMS)  # of a sample row (energy.csv)
+# Not a work: the potential energy that the bed load's exchanges of grains and water raise (model E7).  It is what
+# potential_released falls short of the work of gravity by, beside the time discretisation.
+LIFT = "bed_load_lift"
+COLUMNS = ("t", "kinetic", "potential_released", *TERMS, LIFT)  # of a sample row (energy.csv)
 TAKEN = tuple(k for k in TERMS if k != "gravity")  # the terms that take energy from the flow (or give it)
 
 
@@ -76,7 +81,15 @@ class EnergyBudget(SampledBudget):
         m = material_mass(sim)[order]
         released = float((m * ((x - self.x0[: x.shape[0]]) @ self.g)).sum()) if x.shape == self.x0.shape else np.nan
         e = sim.wk.energy
-        self.rows.append((sim.clock.t, self._kinetic(sim), released, *(float(e[k]) for k in TERMS.values())))
+        self.rows.append(
+            (
+                sim.clock.t,
+                self._kinetic(sim),
+                released,
+                *(float(e[k]) for k in TERMS.values()),
+                float(e[Energy.BED_LOAD]),
+            )
+        )
 
     def metrics(self) -> dict:
         """The budget at the last sample (module docstring); {} before any."""
@@ -95,6 +108,7 @@ class EnergyBudget(SampledBudget):
         return {
             "gravity_work": last["gravity"],
             "potential_released": last["potential_released"],
+            LIFT: last[LIFT],
             "kinetic": last["kinetic"],
             "kinetic_initial": self.ke0,
             **{k: last[k] for k in TAKEN},

@@ -176,6 +176,16 @@ class Erosion(Strict):
         description="apply that bed shear stress rho_w u*^2 between the lowest water particle and the surface grain "
         "of each strip (a wall function for the turbulent shear the resolved laminar water does not carry)",
     )
+    bed_load: Literal["none", "meyer_peter_mueller", "wong_parker", "wilson", "sheet"] = Field(
+        "none",
+        description="a sub-grid bed load (model E7): the bed is held whole, and the flux of a transport law at each "
+        "strip's Shields number, carried between the vertical strips (an Exner balance), moves each strip's column "
+        "of grains up or down as a whole, so that its surface moves below the particle scale.  Laws: "
+        "meyer_peter_mueller (1948) Phi = 8 (theta - 0.047)^1.5; wong_parker (2006) Phi = 3.97 (theta - 0.0495)^1.5; "
+        "wilson (1987, sheet flow) Phi = 12 (theta - 0.047)^1.5; sheet: the equilibrium sheet of the two-layer "
+        "model (Capart & Young 1998), theta d / (phi_s tan phi) deep at the water's speed.  The mobile layer (E3) "
+        "is then off.  none: the bed moves as particles (E3)",
+    )
     drag: Literal["none", "di_felice"] = Field(
         "none",
         description="interphase drag on the grains in suspension (above the bed surface) from the water around them "
@@ -256,6 +266,10 @@ class Material(Strict):
         if self.erosion is not None and self.erosion.mobile_depth == "coulomb" and self.friction_angle is None:
             raise ValueError(
                 "erosion.mobile_depth: coulomb needs the bed's friction (a yield_stress friction_angle, or mu(I))"
+            )
+        if self.erosion is not None and self.erosion.bed_load != "none" and self.friction_angle is None:
+            raise ValueError(
+                "erosion.bed_load needs the bed's friction for its slope term (a yield_stress friction_angle, or mu(I))"
             )
         return self
 

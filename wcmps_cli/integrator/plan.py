@@ -69,6 +69,7 @@ class StepPlan(NamedTuple):
     wall_pressure_from_material: bool = False  # wall rows' pressure from the material next to them (M11)
     gradient_correction: bool = False  # the pressure gradient corrected by the kernel's second moment (M12)
     interphase_drag: bool = False  # the water drags the grains in suspension (E6)
+    bed_load: bool = False  # the bed carries a sub-grid bed load between its strips (E7)
 
 
 def build_plan(case: Case, state: ParticleState | None = None, prm: Params | None = None) -> StepPlan:
@@ -112,6 +113,7 @@ def build_plan(case: Case, state: ParticleState | None = None, prm: Params | Non
         wall_pressure_from_material=num.wall_pressure == "material",
         gradient_correction=gradient_correction(case),
         interphase_drag=any(m.erosion.drag != "none" for m in _eroding(mats)),
+        bed_load=any(m.erosion.bed_load != "none" for m in _eroding(mats)),
     )
 
 
@@ -237,6 +239,14 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
             (
                 "interphase drag",
                 "Di Felice's beta (u_w - u_s) on the grains in suspension, between water-grain pairs (E6)",
+            )
+        )
+    if plan.bed_load:
+        steps.append(
+            (
+                "bed load",
+                "Exner balance of a transport law's flux between strips; a strip half a spacing low gives its surface "
+                "grain to the one half a spacing high, for the water particle on its bed (E7)",
             )
         )
     if plan.gate:

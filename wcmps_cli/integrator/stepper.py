@@ -28,6 +28,7 @@ from ..codes import (
     EffectivePressure,
     Energy,
     Info,
+    Kind,
     Momentum,
     PorePressure,
     Status,
@@ -45,9 +46,11 @@ from ..physics.acoustic import (
     velocity_divergence,
 )
 from ..physics.bed_mobility import (
+    BED_LOAD_DEPTH,
     add_bed_shear,
     bed_shields_number,
     bed_surface_normals,
+    carry_bed_load,
     hold_resting_bed,
     hold_rows,
     keep_ghost_flags,
@@ -220,12 +223,14 @@ def advance(x, v, p, stress, kind, phase, wk, prm, plan, clock, t_stop, max_step
             collision_term(plan, x, v, kind, phase, n_mat, dt, prm, wk)
         if plan.shifting:  # positions only: momentum and kinetic energy unchanged (model M8)
             shifting_term(x, phase, n_mat, n_press, dt, prm, wk)
+        if plan.bed_load:  # the bed load's Exner balance (E7; positions only)
+            bed_load_term(x, v, stress, kind, phase, dt, gx, gy, prm, wk)
         # clock, guards, gate
         clock[0] = t_stop if lands else t + dt
         clock[1] = dt
         clock[2] += 1.0
         wk.energy[Energy.STEPS] += 1.0
-        status = check_guards(x, v, wk.nd, n_mat, prm, wk.info)
+        status = check_guards(x, v, kind, wk.nd, n_mat, plan.bed_load, prm, wk.info)
         if status != Status.REACHED_STOP:
             return status
         if plan.gate and gate_has_cleared(x, n_mat, clock[0], prm):
@@ -311,6 +316,22 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
         er.sheet_coefficient, er.rest_speed, wk.strip_bed_top, wk.strip_theta, wk.held, wk.stood,
     )  # fmt: skip
     still_rows(wk.stood, wk.kept, wk.nbr, wk.nbr_count, n_press, wk.still, wk.calm)
+
+
+@njit(cache=True, inline="always")
+def bed_load_term(x, v, stress, kind, phase, dt, gx, gy, prm, wk):
+    """The sub-grid bed load's flux between the strips of this step's bed, which moves each strip's column of held
+    grains up or down as a whole (model E7); the rows are rebuilt at the next step when a grain changed strips."""
+    er = prm.erosion
+    lift, exchanges = carry_bed_load(
+        x, v, stress, wk.held, kind, phase, prm.eos.rho0, prm.lattice.dl, gx, gy, dt, prm.grid.period, er.bed_load_law,
+        er.bed_load_rate, er.bed_load_threshold, er.bed_load_slope, int(math.ceil(prm.lattice.re / prm.lattice.dl)),
+        wk.strip_pair, wk.strip_theta, wk.strip_shear, wk.strip_bed_top, wk.bed_offset, wk.strip_start,
+        wk.strip_order, BED_LOAD_DEPTH,
+    )  # fmt: skip
+    wk.energy[Energy.BED_LOAD] += lift
+    if exchanges > 0:
+        wk.rebuild[0] = True
 
 
 # --------------------------------------------------------------------------- 2-3. rheology
@@ -729,8 +750,10 @@ def shifting_term(x, phase, n_mat, n_press, dt, prm, wk):
 
 # --------------------------------------------------------------------------- guards
 @njit(cache=True, inline="always")
-def check_guards(x, v, nd, n_mat, prm, info):
-    """First tripped guard (NOT_FINITE, ESCAPED, DENSITY) or REACHED_STOP; details in ``info``."""
+def check_guards(x, v, kind, nd, n_mat, bed_load, prm, info):
+    """First tripped guard (NOT_FINITE, ESCAPED, DENSITY) or REACHED_STOP; details in ``info``.  Under a bed load
+    (E7) the sediment is a held bed whose columns the load moves, squeezing its lowest grains against the floor
+    until a column of the opposite offset takes them: its density is not a flow's, so it is not guarded."""
     gd = prm.guards
     lim = 1.0 + gd.max_density_dev
     for i in range(n_mat):
@@ -747,7 +770,7 @@ def check_guards(x, v, nd, n_mat, prm, info):
             info[Info.Y] = yi
             return Status.ESCAPED
         r = nd[i] / prm.lattice.n0
-        if r > lim:
+        if r > lim and not (bed_load and kind[i] == Kind.SEDIMENT):
             info[Info.PARTICLE] = i
             info[Info.X] = xi
             info[Info.Y] = yi

@@ -67,6 +67,7 @@ class Checkpoint:
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # implicit-solver statistics (codes.CgStat)
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # the energy budget of the run so far (codes.Energy)
     momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # its momentum budget (codes.Momentum, flat)
+    bed_offset: tuple[float, ...] = ()  # each strip's bed moved by the bed load [m] (model E7)
     wcmps_version: str = __version__
     path: Path | None = None
 
@@ -87,6 +88,7 @@ class Checkpoint:
             cg_stats=tuple(snap.cg_stats),
             energy=tuple(snap.energy),
             momentum=tuple(snap.momentum),
+            bed_offset=tuple(snap.bed_offset),
         )
 
     def snapshot(self) -> Snapshot:
@@ -102,6 +104,7 @@ class Checkpoint:
             cg_stats=tuple(self.cg_stats),
             energy=tuple(self.energy),
             momentum=tuple(self.momentum),
+            bed_offset=tuple(self.bed_offset),
         )
 
 
@@ -162,6 +165,8 @@ def write_checkpoint(path: Path, ck: Checkpoint) -> Path:
             run.attrs["cg_stats"] = json.dumps(list(ck.cg_stats))
             run.attrs["energy"] = json.dumps(list(ck.energy))
             run.attrs["momentum"] = json.dumps(list(ck.momentum))
+            if ck.bed_offset:
+                run.attrs["bed_offset"] = json.dumps(list(ck.bed_offset))
             f.flush()
     return path
 
@@ -237,6 +242,7 @@ def _read_content(path: Path, f: h5py.File, version: int) -> tuple[Checkpoint, t
         cg_stats=tuple(json.loads(run["cg_stats"])) if "cg_stats" in run else (0.0, 0.0, 0.0, 0.0),
         energy=_slots(json.loads(run["energy"]) if "energy" in run else [], N_ENERGY),
         momentum=_slots(json.loads(run["momentum"]) if "momentum" in run else [], N_MOMENTUM_VALUES),
+        bed_offset=tuple(json.loads(run["bed_offset"])) if "bed_offset" in run else (),
         wcmps_version=str(f.attrs["wcmps_version"]),
         path=path,
     )

@@ -57,6 +57,15 @@ from ..operators.rows import interleaved_row
 KARMAN = 0.41  # von Karman's constant [-]
 SHEET_FLOW = 10.0  # sheet-flow layer thickness delta / (theta d) (Sumer et al. 1996) [-]
 SPLASH_HEIGHT = 2.0  # water more than this many spacings above the bed surface does not shear it [-]
+SHEET_SHARE = 0.5  # the sheet law (E7, law 2) carries nothing where the sheet would fill more of the water [-]
+BED_LOAD_DEPTH = 0.0  # a strip under water shallower than this many spacings carries no bed load of its own (E7) [-]
+# Bed-load laws Phi = a (theta - theta_c)^1.5 as (a, theta_c) (model E7, Material.erosion.bed_load; the sheet law
+# of the two-layer model is not of this form: carry_bed_load, law 2)
+BED_LOAD_LAWS = {
+    "meyer_peter_mueller": (8.0, 0.047),  # Meyer-Peter & Mueller (1948)
+    "wong_parker": (3.97, 0.0495),  # Wong & Parker (2006), their re-analysis of the same flume data
+    "wilson": (12.0, 0.047),  # Wilson (1966, 1987): sheet flow at high bed shear
+}
 
 
 def dimensionless_grain_size(d: float, rho_g: float, rho_w: float, nu_w: float, g: float) -> float:
@@ -245,6 +254,160 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
         acc[jw, 1] -= cw * shear[s, 1]
         acc[jb, 0] += cb * shear[s, 0]
         acc[jb, 1] += cb * shear[s, 1]
+
+
+@njit(cache=True)
+def carry_bed_load(
+    x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, threshold, slope_factor, half_width,
+    pair, theta, shear, top, offset, strip_start, strip_order, min_depth,
+):  # fmt: skip
+    """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
+
+    1. Per strip s with an eroding surface grain (``pair[s]`` of :func:`bed_shields_number`) under at least
+       ``min_depth`` spacings of water, the bed-load flux along x [m^2/s of bed: the grains' volume over phi_s]
+       of the law of the grain's phase, along the bed shear tau_b:
+       - law 1, a transport law Phi = a (theta - theta_c)^1.5: q = rate (theta - threshold)^1.5 with
+         rate = a sqrt((s - 1) g d^3) / phi_s (Meyer-Peter & Mueller 1948, Wong & Parker 2006, Wilson 1987);
+       - law 2, the equilibrium sheet of the two-layer model (Capart & Young 1998, Fraccarollo & Capart 2002):
+         a layer at the bed's concentration, h_s = theta d / (phi_s tan phi) deep (where its Coulomb resistance
+         (rho_g - rho_w) g phi_s h_s tan phi equals tau_b), carried at the water's speed U = |u_w - u_b|:
+         q = rate theta U with rate = d / (phi_s tan phi) [m].
+       The flux is averaged over the 2 half_width + 1 strips around s that have a bed under water (the
+       particle-scale noise of the water's speed is not the flux's).
+    2. The flux through the face between two strips is the upwind one, max(q_left, 0) + min(q_right, 0), less
+       the bed's gravity on its slope, slope_factor |q| dz_b/dx (slope_factor = 1 / tan(phi), Bagnold 1966); a
+       face carries none unless water covers the bed on both sides, nor at the domain's ends unless ``period`` > 0.
+       Each strip's bed level changes by dz_s = -dt (f_out - f_in) / dl (the Exner equation, phi_s dz_b/dt =
+       -dq/dx, over the strip's width dl).
+    3. The strip's held grains (its whole column) move up by dz_s together, so they keep their spacing, the bed
+       surface moves below the particle scale and the water never meets a step; ``offset[s]`` [m] (run state)
+       sums the column's moves since its lattice.  While some strip is half a spacing low (offset <= -dl/2) and
+       another half a spacing high (>= dl/2), the lowest grain of the first moves to a spacing below the lowest
+       grain of the second, and the offsets change by +-dl: the columns then stand where they stood, so the
+       bed's level is unchanged by the exchange (each strip once per step).
+    A moved grain is marked not held (``held[j] = 0``), so that the next step does not reuse its neighbour sums
+    (:func:`still_rows`); it is held again there, its speed being 0.  Its elastic stress is reset at an
+    exchange.  Masses are exact (no particle is made or lost); the grains move without a velocity, so the
+    potential energy the moves raise, sum rho_g dl^2 (-g . dx), is returned as a budget line of its own.
+
+    law, rate, threshold, slope_factor : (n_phases,); pair, theta, shear, top : per strip from
+    :func:`bed_shields_number`; strip_start, strip_order : the strips' particles (:func:`~wcmps_cli.physics.
+    rheology.bin_strips`).  Returns (the potential energy raised [J/m], the number of exchanges).
+    """
+    ns = offset.shape[0]
+    closed = period <= 0.0
+    q_strip = np.zeros(ns)
+    for s in range(ns):
+        jb = pair[s, 1]
+        if jb < 0:
+            continue
+        y_top = -math.inf
+        for qq in range(strip_start[s], strip_start[s + 1]):
+            j = strip_order[qq]
+            if kind[j] == Kind.FLUID:
+                y_top = max(y_top, x[j, 1])
+        depth = y_top + 0.5 * dl - top[s]
+        if depth < min_depth * dl:
+            continue
+        k = phase[jb]
+        excess = theta[s] - threshold[k]
+        tau = math.hypot(shear[s, 0], shear[s, 1])
+        if law[k] == 0 or excess <= 0.0 or tau <= 0.0:
+            continue
+        if law[k] == 2:
+            if rate[k] * excess > SHEET_SHARE * depth:  # no clear water above the sheet: not the two-layer flow
+                continue
+            jw = pair[s, 0]
+            q = rate[k] * excess * math.hypot(v[jw, 0] - v[jb, 0], v[jw, 1] - v[jb, 1])
+        else:
+            q = rate[k] * excess**1.5
+        q_strip[s] = q * shear[s, 0] / tau
+    q = np.zeros(ns)
+    for s in range(ns):
+        if pair[s, 1] < 0:
+            continue
+        total = 0.0
+        count = 0
+        for o in range(-half_width, half_width + 1):
+            c = wrapped_cell(s + o, ns, not closed)
+            if c >= 0 and pair[c, 1] >= 0:
+                total += q_strip[c]
+                count += 1
+        q[s] = total / count
+    dz = np.zeros(ns)
+    for s in range(ns):  # face s + 1/2 between strips s and s + 1 (wrapped on a periodic axis)
+        right = wrapped_cell(s + 1, ns, not closed)
+        if right < 0:
+            continue
+        jl = pair[s, 1]
+        if jl < 0 or pair[right, 1] < 0:  # no bed load where no water covers the bed
+            continue
+        f = max(q[s], 0.0) + min(q[right], 0.0)
+        slope = (top[right] - top[s]) / dl
+        f -= 0.5 * (abs(q[s]) + abs(q[right])) * slope_factor[phase[jl]] * slope
+        dz[s] -= dt * f / dl
+        dz[right] += dt * f / dl
+    lift = 0.0
+    for s in range(ns):
+        if dz[s] == 0.0:
+            continue
+        offset[s] += dz[s]
+        for qq in range(strip_start[s], strip_start[s + 1]):
+            j = strip_order[qq]
+            if kind[j] == Kind.SEDIMENT and held[j] != 0:
+                x[j, 1] += dz[s]
+                held[j] = 0
+                lift -= rho0[phase[j]] * dl * dl * gy * dz[s]
+    half = 0.5 * dl
+    used = np.zeros(ns, np.int8)
+    exchanges = 0
+    while True:
+        s_out = -1
+        s_in = -1
+        low = -half
+        high = half
+        for s in range(ns):
+            if used[s] == 0 and offset[s] <= low:
+                low = offset[s]
+                s_out = s
+            if used[s] == 0 and offset[s] >= high:
+                high = offset[s]
+                s_in = s
+        if s_out < 0 or s_in < 0:
+            break
+        used[s_out] = 1
+        used[s_in] = 1
+        j_out = lowest_sediment(x, kind, strip_start, strip_order, s_out)
+        j_in = lowest_sediment(x, kind, strip_start, strip_order, s_in)
+        if j_out < 0 or j_in < 0:
+            continue
+        dx0 = x[j_in, 0] - x[j_out, 0]
+        dx1 = x[j_in, 1] - dl - x[j_out, 1]
+        x[j_out, 0] += dx0
+        x[j_out, 1] += dx1
+        v[j_out, 0] = 0.0
+        v[j_out, 1] = 0.0
+        held[j_out] = 0
+        for c in range(stress.shape[1]):
+            stress[j_out, c] = 0.0
+        lift -= rho0[phase[j_out]] * dl * dl * (gx * dx0 + gy * dx1)
+        offset[s_out] += dl
+        offset[s_in] -= dl
+        exchanges += 1
+    return lift, exchanges
+
+
+@njit(cache=True)
+def lowest_sediment(x, kind, strip_start, strip_order, s):
+    """The lowest sediment particle of strip s (-1: none)."""
+    y_low = math.inf
+    jl = -1
+    for qq in range(strip_start[s], strip_start[s + 1]):
+        j = strip_order[qq]
+        if kind[j] == Kind.SEDIMENT and x[j, 1] < y_low:
+            y_low = x[j, 1]
+            jl = j
+    return jl
 
 
 @njit(cache=True, inline="always")

@@ -55,13 +55,13 @@ import numpy as np
 from ...codes import Kind
 from ...config.analysis import SheetFlowTransportAnalysis
 from ...config.models import Case
-from ...physics.bed_mobility import KARMAN
+from ...physics.bed_mobility import BED_LOAD_LAWS, KARMAN
 from ...state import ParticleState
 from ..plotting import pyplot, save_figure
 from ..probe import Probe
 
-MPM = (8.0, 0.047)  # Meyer-Peter & Mueller (1948): Phi = a (theta - theta_c)^1.5
-WONG_PARKER = (3.97, 0.0495)  # Wong & Parker (2006)
+MPM = BED_LOAD_LAWS["meyer_peter_mueller"]  # Meyer-Peter & Mueller (1948): Phi = a (theta - theta_c)^1.5
+WONG_PARKER = BED_LOAD_LAWS["wong_parker"]  # Wong & Parker (2006)
 SUMER = 10.0  # sheet thickness delta_s / d = 10 theta (Sumer et al. 1996)
 SUMER_THETA_MIN = 0.5  # below it Sumer et al.'s sheet-flow data do not reach
 SEDIMENT_ROW = 0.05  # a row holds sediment where its concentration exceeds this fraction of the bed's [-]
