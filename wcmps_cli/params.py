@@ -510,16 +510,17 @@ def sheet_coefficient(material) -> float:
     return 0.0
 
 
-def bed_load_law(m, g: float, rho_w: float) -> tuple[int, float, float]:
+def bed_load_law(m, g: float, rho_w: float, theta_c: float) -> tuple[int, float, float]:
     """(law, rate, threshold) of material m's bed load (model E7, :func:`~wcmps_cli.physics.bed_mobility.
-    carry_bed_load`): (0, 0, 0) without one; law 1, Phi = a (theta - theta_c)^1.5, rate = a sqrt((s - 1) g d^3) /
-    phi_s [m^2/s of bed]; law 2, the equilibrium sheet, rate = d / (phi_s tan phi) [m], threshold 0."""
+    carry_bed_load`): (0, 0, 0) without one; law 1, Phi = a (theta - theta_c)^1.5 with the law's own a and theta_c,
+    rate = a sqrt((s - 1) g d^3) / phi_s [m^2/s of bed]; law 2, the equilibrium sheet, rate = d / (phi_s tan phi)
+    [m], above the bed's critical Shields number theta_c (so that a bed under slow water rests)."""
     e = m.erosion
     if e is None or e.bed_load == "none":
         return 0, 0.0, 0.0
     d, phi_s = e.grain_diameter, m.solid_fraction
     if e.bed_load == "sheet":
-        return 2, d / (phi_s * math.tan(math.radians(m.friction_angle))), 0.0
+        return 2, d / (phi_s * math.tan(math.radians(m.friction_angle))), theta_c
     a, theta_c = BED_LOAD_LAWS[e.bed_load]
     return 1, a * math.sqrt((m.grain_density / rho_w - 1.0) * g * d**3) / phi_s, theta_c
 
@@ -542,7 +543,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 else e.critical_shields
             )
             rest = math.sqrt(theta_c * (rho_g / rho_w - 1.0) * g * d) if e.rest_speed == "auto" else e.rest_speed
-            law, rate, theta_law = bed_load_law(m, g, rho_w)
+            law, rate, theta_law = bed_load_law(m, g, rho_w, theta_c)
             row = (
                 1,
                 d,

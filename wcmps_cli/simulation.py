@@ -164,7 +164,7 @@ class Snapshot:
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # codes.CgStat
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # codes.Energy
     momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # codes.Momentum, the (N_MOMENTUM, 2, 2) array flat
-    bed_offset: tuple[float, ...] = ()  # each strip's bed moved by the bed load [m] (model E7; () without)
+    bed_offset: tuple[float, ...] = ()  # the bed load's column offsets, flat (model E7; () without)
 
 
 class Simulation:
@@ -213,7 +213,7 @@ class Simulation:
         sim.wk.energy[:] = snap.energy
         sim.wk.momentum.flat[:] = snap.momentum
         if snap.bed_offset:
-            sim.wk.bed_offset[:] = snap.bed_offset
+            sim.wk.bed_offset.flat[:] = snap.bed_offset
         sim._cg_unconverged = int(snap.cg_stats[CgStat.UNCONVERGED])
         return sim
 
@@ -236,7 +236,7 @@ class Simulation:
             cg_stats=tuple(self.wk.cg_stats.tolist()),
             energy=tuple(self.wk.energy.tolist()),
             momentum=tuple(self.wk.momentum.ravel().tolist()),
-            bed_offset=tuple(self.wk.bed_offset.tolist()),
+            bed_offset=tuple(self.wk.bed_offset.ravel().tolist()),
         )
 
     def _compile(self) -> float:

@@ -65,7 +65,7 @@ def carry(row, theta, offset, law=1, rate=1e-3, threshold=0.0, slope=0.0, half_w
     return bm.carry_bed_load(
         row["x"], row["v"], stress, row["held"], row["kind"], row["phase"], RHO, DL, 0.0, G, dt, row["period"],
         np.array([law, 0]), tab(rate), tab(threshold), tab(slope), half_width, row["pair"], np.asarray(theta, float),
-        shear, row["top"], offset, row["start"], row["order"], 0.0,
+        shear, row["top"], offset, row["start"], row["order"],
     )  # fmt: skip
 
 
@@ -76,7 +76,7 @@ def strip_of(x):
 def test_a_uniform_flux_on_a_periodic_bed_moves_nothing():
     row = bed_row(periodic=True)
     x0 = row["x"].copy()
-    offset = np.zeros(N_STRIPS)
+    offset = np.zeros((N_STRIPS, 2))
     lift, exchanges = carry(row, np.full(N_STRIPS, 0.3), offset)
     assert exchanges == 0 and lift == 0.0
     np.testing.assert_array_equal(row["x"], x0)
@@ -86,7 +86,7 @@ def test_a_uniform_flux_on_a_periodic_bed_moves_nothing():
 def test_a_growing_flux_lowers_the_bed_upstream_raises_it_downstream_and_keeps_its_volume():
     row = bed_row()
     x0 = row["x"].copy()
-    offset = np.zeros(N_STRIPS)
+    offset = np.zeros((N_STRIPS, 2))
     theta = np.linspace(0.1, 0.5, N_STRIPS)  # flux grows along x: the bed erodes, the last strip takes the load
     dt, rate = 0.01, 1e-3
     lift, _ = carry(row, theta, offset, rate=rate, dt=dt)
@@ -94,12 +94,17 @@ def test_a_growing_flux_lowers_the_bed_upstream_raises_it_downstream_and_keeps_i
     expected = np.zeros(N_STRIPS)
     expected[:-1] -= dt * q[:-1] / DL  # upwind faces, none at the closed right end
     expected[1:] += dt * q[:-1] / DL
-    np.testing.assert_allclose(offset, expected, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(offset.sum(axis=1), expected, rtol=1e-12, atol=1e-15)  # moved + not yet moved
     assert abs(offset.sum()) < 1e-15  # the bed's volume is carried, not made
+    quantum = bm.BED_LOAD_QUANTUM * DL
+    moved = np.abs(expected) >= quantum
+    assert moved.any() and not moved.all()  # both cases occur on this row
+    np.testing.assert_array_equal(offset[moved, 1], 0.0)
+    np.testing.assert_array_equal(offset[~moved, 0], 0.0)  # a change below the quantum waits
     sed = row["kind"] == Kind.SEDIMENT
     dy = row["x"][:, 1] - x0[:, 1]
     np.testing.assert_array_equal(row["x"][:, 0], x0[:, 0])  # grains move only up or down
-    np.testing.assert_allclose(dy[sed], offset[strip_of(x0)[sed]], rtol=1e-12, atol=1e-15)  # whole columns
+    np.testing.assert_allclose(dy[sed], offset[strip_of(x0)[sed], 0], rtol=1e-12, atol=1e-15)  # whole columns
     np.testing.assert_array_equal(dy[~sed], 0.0)  # the water is left to the flow
     assert lift == pytest.approx(-(RHO[0] * DL * DL * G * dy[sed]).sum())
     assert np.all(row["held"][sed][dy[sed] != 0.0] == 0)  # moved grains do not reuse their sums next step
@@ -108,23 +113,24 @@ def test_a_growing_flux_lowers_the_bed_upstream_raises_it_downstream_and_keeps_i
 def test_the_slope_term_carries_load_down_a_slope():
     row = bed_row()
     row["top"] += 0.02 * np.arange(N_STRIPS) * DL  # a bed rising along x at 2 %
-    offset = np.zeros(N_STRIPS)
+    offset = np.zeros((N_STRIPS, 2))
     carry(row, np.full(N_STRIPS, 0.3), offset, slope=1.0 / math.tan(math.radians(30.0)))
-    plain = np.zeros(N_STRIPS)
+    plain = np.zeros((N_STRIPS, 2))
     carry(bed_row(), np.full(N_STRIPS, 0.3), plain)
-    assert offset[0] > plain[0] and offset[-1] < plain[-1]  # less carried up the slope
+    level, plain_level = offset.sum(axis=1), plain.sum(axis=1)
+    assert level[0] > plain_level[0] and level[-1] < plain_level[-1]  # less carried up the slope
 
 
 def test_half_spacing_offsets_trade_a_bottom_grain_and_leave_the_surface():
     row = bed_row()
-    offset = np.zeros(N_STRIPS)
-    offset[2], offset[5] = -0.6 * DL, 0.6 * DL
+    offset = np.zeros((N_STRIPS, 2))
+    offset[2, 0], offset[5, 0] = -0.6 * DL, 0.6 * DL
     sed = row["kind"] == Kind.SEDIMENT
     surface0 = [row["x"][sed & (strip_of(row["x"]) == s), 1].max() for s in range(N_STRIPS)]
     lowest5 = row["x"][sed & (strip_of(row["x"]) == 5), 1].min()
     lift, exchanges = carry(row, np.zeros(N_STRIPS), offset)  # no flux: only the trade
     assert exchanges == 1
-    np.testing.assert_allclose(offset[[2, 5]], [0.4 * DL, -0.4 * DL])
+    np.testing.assert_allclose(offset[[2, 5], 0], [0.4 * DL, -0.4 * DL])
     counts = np.bincount(strip_of(row["x"])[sed], minlength=N_STRIPS)
     assert counts[2] == N_SED - 1 and counts[5] == N_SED + 1
     surface = [row["x"][sed & (strip_of(row["x"]) == s), 1].max() for s in range(N_STRIPS)]
@@ -133,35 +139,40 @@ def test_half_spacing_offsets_trade_a_bottom_grain_and_leave_the_surface():
     assert lift == pytest.approx(-RHO[0] * DL * DL * G * (lowest5 - DL - 0.5 * DL))
 
 
-def test_the_sheet_law_carries_the_coulomb_sheet_at_the_water_speed_where_clear_water_covers_it():
+def test_the_sheet_law_carries_the_coulomb_sheet_at_the_water_speed_by_the_clear_water_share():
     row = bed_row(periodic=True)
-    offset = np.zeros(N_STRIPS)
+    offset = np.zeros((N_STRIPS, 2))
     rate = 0.0035 / (0.58 * math.tan(math.radians(30.0)))  # d / (phi_s tan phi) [m]
     theta = np.zeros(N_STRIPS)
     theta[3] = 0.3  # one strip carries: h_s = 6.3 mm under 6 cm of water at 1 m/s
     dt = 1e-3
-    carry(row, theta, offset, law=2, rate=rate, dt=dt)
-    assert offset[3] == pytest.approx(-dt * rate * 0.3 * 1.0 / DL)
-    assert offset[4] == pytest.approx(-offset[3])
-    deep = np.zeros(N_STRIPS)
-    theta[3] = 3.0 * N_WATER * DL / rate  # a sheet deeper than half the water: no two-layer flow, no load
+    carry(row, theta, offset, law=2, rate=rate, threshold=0.043, dt=dt)
+    h_s, h = rate * (0.3 - 0.043), N_WATER * DL  # the sheet's depth under the water's, above the bed's surface
+    assert offset[3].sum() == pytest.approx(-dt * h_s * (1.0 - h_s / h) * 1.0 / DL)
+    assert offset[4].sum() == pytest.approx(-offset[3].sum())
+    deep = np.zeros((N_STRIPS, 2))
+    theta[3] = 1.5 * N_WATER * DL / rate  # a sheet deeper than the water: no clear water drives it, no load
     carry(bed_row(periodic=True), theta, deep, law=2, rate=rate, dt=dt)
     np.testing.assert_array_equal(deep, 0.0)
+    slow = np.zeros((N_STRIPS, 2))
+    carry(bed_row(periodic=True), np.full(N_STRIPS, 0.04), slow, law=2, rate=rate, threshold=0.043, dt=dt)
+    np.testing.assert_array_equal(slow, 0.0)  # below the critical Shields number the bed rests
 
 
 def test_the_case_option_sets_the_law_and_holds_the_bed():
     case = load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=sheet", "numerics.dl=0.01"])
     assert build_plan(case).bed_load
     bed = case.materials["pvc_bed"]
-    law, rate, threshold = bed_load_law(bed, 9.81, 1000.0)
-    assert law == 2 and threshold == 0.0
+    law, rate, threshold = bed_load_law(bed, 9.81, 1000.0, 0.043)
+    assert law == 2 and threshold == 0.043  # the bed's critical Shields number
     assert rate == pytest.approx(0.0035 / (bed.solid_fraction * math.tan(math.radians(bed.friction_angle))))
     law, rate, threshold = bed_load_law(
         load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=meyer_peter_mueller"]).materials["pvc_bed"],
         9.81,
         1000.0,
+        0.043,
     )
-    assert (law, threshold) == (1, 0.047)
+    assert (law, threshold) == (1, 0.047)  # the law's own
     assert rate == pytest.approx(8.0 * math.sqrt(0.54 * 9.81 * 0.0035**3) / bed.solid_fraction)
     assert not build_plan(load_case(EROSIONAL)).bed_load
     with pytest.raises(CaseError, match="bed_load"):

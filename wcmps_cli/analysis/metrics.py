@@ -99,3 +99,24 @@ def layer_depths(x: np.ndarray, kind: np.ndarray, x_lo: float, n_strips: int, wi
     bed = np.bincount(k[ok & (kind == Kind.SEDIMENT)], minlength=n_strips)[:n_strips] * cell
     water = np.bincount(k[ok & (kind == Kind.FLUID)], minlength=n_strips)[:n_strips] * cell
     return bed, water
+
+
+def column_bed_depths(x: np.ndarray, kind: np.ndarray, x_lo: float, y_lo: float, n_strips: int, width: float,
+                      dl: float) -> np.ndarray:  # fmt: skip
+    """Bed depth on vertical strips from the top of each lattice column of sediment [m], (n_strips,).
+
+    For a bed whose grains stand in columns that a sub-grid bed load moves as a whole (model E7, ``erosion.
+    bed_load``): a column's bed reaches its highest grain + dl/2, which moves below the particle scale, where
+    the particle count of :func:`layer_depths` changes only when a grain changes columns.  Columns are dl wide
+    from x_lo, the bed's floor is y_lo; a strip's depth is the mean over its columns that hold sediment (0: none).
+    """
+    sed = kind == Kind.SEDIMENT
+    col = np.floor((x[sed, 0] - x_lo) / dl).astype(int)
+    per_strip = max(1, int(round(width / dl)))
+    n_cols = n_strips * per_strip
+    ok = (col >= 0) & (col < n_cols)
+    top = np.full(n_cols, -np.inf)
+    np.maximum.at(top, col[ok], x[sed, 1][ok] + 0.5 * dl)
+    depth = np.where(np.isfinite(top), top - y_lo, np.nan).reshape(n_strips, per_strip)
+    has = np.isfinite(depth)
+    return np.where(has.any(axis=1), np.nansum(depth, axis=1) / np.maximum(has.sum(axis=1), 1), 0.0)

@@ -67,7 +67,7 @@ class Checkpoint:
     cg_stats: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # implicit-solver statistics (codes.CgStat)
     energy: tuple[float, ...] = (0.0,) * N_ENERGY  # the energy budget of the run so far (codes.Energy)
     momentum: tuple[float, ...] = (0.0,) * N_MOMENTUM_VALUES  # its momentum budget (codes.Momentum, flat)
-    bed_offset: tuple[float, ...] = ()  # each strip's bed moved by the bed load [m] (model E7)
+    bed_offset: tuple[float, ...] = ()  # the bed load's column offsets [m], flat (model E7)
     wcmps_version: str = __version__
     path: Path | None = None
 

@@ -57,8 +57,7 @@ from ..operators.rows import interleaved_row
 KARMAN = 0.41  # von Karman's constant [-]
 SHEET_FLOW = 10.0  # sheet-flow layer thickness delta / (theta d) (Sumer et al. 1996) [-]
 SPLASH_HEIGHT = 2.0  # water more than this many spacings above the bed surface does not shear it [-]
-SHEET_SHARE = 0.5  # the sheet law (E7, law 2) carries nothing where the sheet would fill more of the water [-]
-BED_LOAD_DEPTH = 0.0  # a strip under water shallower than this many spacings carries no bed load of its own (E7) [-]
+BED_LOAD_QUANTUM = 0.01  # a column of the bed load moves once its change reaches this many spacings (E7) [-]
 # Bed-load laws Phi = a (theta - theta_c)^1.5 as (a, theta_c) (model E7, Material.erosion.bed_load; the sheet law
 # of the two-layer model is not of this form: carry_bed_load, law 2)
 BED_LOAD_LAWS = {
@@ -259,29 +258,37 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
 @njit(cache=True)
 def carry_bed_load(
     x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, threshold, slope_factor, half_width,
-    pair, theta, shear, top, offset, strip_start, strip_order, min_depth,
+    pair, theta, shear, top, offset, strip_start, strip_order,
 ):  # fmt: skip
     """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
 
-    1. Per strip s with an eroding surface grain (``pair[s]`` of :func:`bed_shields_number`) under at least
-       ``min_depth`` spacings of water, the bed-load flux along x [m^2/s of bed: the grains' volume over phi_s]
-       of the law of the grain's phase, along the bed shear tau_b:
+    1. Per strip s with an eroding surface grain (``pair[s]`` of :func:`bed_shields_number`), the bed-load flux
+       along x [m^2/s of bed: the grains' volume over phi_s] of the law of the grain's phase, along the bed shear:
        - law 1, a transport law Phi = a (theta - theta_c)^1.5: q = rate (theta - threshold)^1.5 with
          rate = a sqrt((s - 1) g d^3) / phi_s (Meyer-Peter & Mueller 1948, Wong & Parker 2006, Wilson 1987);
        - law 2, the equilibrium sheet of the two-layer model (Capart & Young 1998, Fraccarollo & Capart 2002):
-         a layer at the bed's concentration, h_s = theta d / (phi_s tan phi) deep (where its Coulomb resistance
-         (rho_g - rho_w) g phi_s h_s tan phi equals tau_b), carried at the water's speed U = |u_w - u_b|:
-         q = rate theta U with rate = d / (phi_s tan phi) [m].
+         a layer at the bed's concentration, h_s = (theta - theta_c) d / (phi_s tan phi) deep (its Coulomb
+         resistance (rho_g - rho_w) g phi_s h_s tan phi balances what tau_b exceeds the critical stress by),
+         carried at the water's speed U = |u_w - u_b| times the clear water's share (1 - h_s / h) of the depth h
+         above the bed, 0 where the sheet would fill the water: q = h_s (1 - h_s / h)_+ U, h_s = rate (theta -
+         threshold), rate = d / (phi_s tan phi) [m], the threshold the bed's critical Shields number.  The
+         two-layer model has no such factor (its sheet carries at U to the front, where h -> 0); without it
+         the load stops at the front's edge, the bed rises there in a step, and under the supercritical wave that
+         step grows into a mound (docs/numerics.md, "A sub-grid bed load that moves whole columns").
        The flux is averaged over the 2 half_width + 1 strips around s that have a bed under water (the
        particle-scale noise of the water's speed is not the flux's).
     2. The flux through the face between two strips is the upwind one, max(q_left, 0) + min(q_right, 0), less
        the bed's gravity on its slope, slope_factor |q| dz_b/dx (slope_factor = 1 / tan(phi), Bagnold 1966); a
-       face carries none unless water covers the bed on both sides, nor at the domain's ends unless ``period`` > 0.
+       face carries none unless water covers the bed on one side at least (so the load reaches the first dry strip
+       ahead of the front, and crosses a strip whose water has lifted off the bed for a moment), nor at the
+       domain's ends unless ``period`` > 0.
        Each strip's bed level changes by dz_s = -dt (f_out - f_in) / dl (the Exner equation, phi_s dz_b/dt =
        -dq/dx, over the strip's width dl).
     3. The strip's held grains (its whole column) move up by dz_s together, so they keep their spacing, the bed
-       surface moves below the particle scale and the water never meets a step; ``offset[s]`` [m] (run state)
-       sums the column's moves since its lattice.  While some strip is half a spacing low (offset <= -dl/2) and
+       surface moves below the particle scale and the water never meets a step.  ``offset[s]`` [m] (run state)
+       holds (the column's moves since its lattice, the change not yet moved): a column moves once its change
+       reaches BED_LOAD_QUANTUM dl (a hundredth of a spacing), so that between moves its rows stand still and
+       reuse their sums (:func:`still_rows`).  While some strip is half a spacing low (offset <= -dl/2) and
        another half a spacing high (>= dl/2), the lowest grain of the first moves to a spacing below the lowest
        grain of the second, and the offsets change by +-dl: the columns then stand where they stood, so the
        bed's level is unchanged by the exchange (each strip once per step).
@@ -307,18 +314,16 @@ def carry_bed_load(
             if kind[j] == Kind.FLUID:
                 y_top = max(y_top, x[j, 1])
         depth = y_top + 0.5 * dl - top[s]
-        if depth < min_depth * dl:
-            continue
         k = phase[jb]
         excess = theta[s] - threshold[k]
         tau = math.hypot(shear[s, 0], shear[s, 1])
         if law[k] == 0 or excess <= 0.0 or tau <= 0.0:
             continue
         if law[k] == 2:
-            if rate[k] * excess > SHEET_SHARE * depth:  # no clear water above the sheet: not the two-layer flow
-                continue
+            sheet = rate[k] * excess  # the sheet's depth h_s [m]
+            clear = max(1.0 - sheet / depth, 0.0)  # the clear water's share of the depth, which drives the sheet
             jw = pair[s, 0]
-            q = rate[k] * excess * math.hypot(v[jw, 0] - v[jb, 0], v[jw, 1] - v[jb, 1])
+            q = sheet * clear * math.hypot(v[jw, 0] - v[jb, 0], v[jw, 1] - v[jb, 1])
         else:
             q = rate[k] * excess**1.5
         q_strip[s] = q * shear[s, 0] / tau
@@ -339,8 +344,8 @@ def carry_bed_load(
         right = wrapped_cell(s + 1, ns, not closed)
         if right < 0:
             continue
-        jl = pair[s, 1]
-        if jl < 0 or pair[right, 1] < 0:  # no bed load where no water covers the bed
+        jl = pair[s, 1] if pair[s, 1] >= 0 else pair[right, 1]
+        if jl < 0 or not (math.isfinite(top[s]) and math.isfinite(top[right])):  # no water on either bed
             continue
         f = max(q[s], 0.0) + min(q[right], 0.0)
         slope = (top[right] - top[s]) / dl
@@ -349,15 +354,18 @@ def carry_bed_load(
         dz[right] += dt * f / dl
     lift = 0.0
     for s in range(ns):
-        if dz[s] == 0.0:
+        offset[s, 1] += dz[s]
+        move = offset[s, 1]
+        if abs(move) < BED_LOAD_QUANTUM * dl:
             continue
-        offset[s] += dz[s]
+        offset[s, 0] += move
+        offset[s, 1] = 0.0
         for qq in range(strip_start[s], strip_start[s + 1]):
             j = strip_order[qq]
             if kind[j] == Kind.SEDIMENT and held[j] != 0:
-                x[j, 1] += dz[s]
+                x[j, 1] += move
                 held[j] = 0
-                lift -= rho0[phase[j]] * dl * dl * gy * dz[s]
+                lift -= rho0[phase[j]] * dl * dl * gy * move
     half = 0.5 * dl
     used = np.zeros(ns, np.int8)
     exchanges = 0
@@ -367,11 +375,11 @@ def carry_bed_load(
         low = -half
         high = half
         for s in range(ns):
-            if used[s] == 0 and offset[s] <= low:
-                low = offset[s]
+            if used[s] == 0 and offset[s, 0] <= low:
+                low = offset[s, 0]
                 s_out = s
-            if used[s] == 0 and offset[s] >= high:
-                high = offset[s]
+            if used[s] == 0 and offset[s, 0] >= high:
+                high = offset[s, 0]
                 s_in = s
         if s_out < 0 or s_in < 0:
             break
@@ -391,8 +399,8 @@ def carry_bed_load(
         for c in range(stress.shape[1]):
             stress[j_out, c] = 0.0
         lift -= rho0[phase[j_out]] * dl * dl * (gx * dx0 + gy * dx1)
-        offset[s_out] += dl
-        offset[s_in] -= dl
+        offset[s_out, 0] += dl
+        offset[s_in, 0] -= dl
         exchanges += 1
     return lift, exchanges
 

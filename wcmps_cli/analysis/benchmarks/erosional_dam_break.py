@@ -20,7 +20,8 @@ Series (``erosional_dam_break_series.csv``): t [s], front_x (front beyond the ga
 3rd-largest water x), ritter_x [m], scour_at_gate (bed lowering in the two strips either side of
 the dam [m]), n_water, n_sediment, px_water, px_sediment (x-momentum per unit width [kg/s]) and
 mobile_sediment (area of sediment faster than MOBILE sqrt(g h0) [m^2]); profiles z_b(x), eta(x)
-(``erosional_dam_break_profiles.csv``, volume-equivalent layer depths) and figures.  Metrics: at
+(``erosional_dam_break_profiles.csv``, volume-equivalent layer depths; with a sub-grid bed load, model E7, the bed
+from its columns' tops, :func:`~wcmps_cli.analysis.metrics.column_bed_depths`) and figures.  Metrics: at
 each profile time the front, front/Ritter, scour, sediment momentum share and mobilised area;
 ``front_minus_ritter_max_m``, ``front_speed_over_ritter`` (fit over the last 3/4 of the run),
 ``mass_change_water``, ``mass_change_sediment`` and ``scour_at_gate_max_m``; and, for the sediment
@@ -67,7 +68,7 @@ from ..applicability import (
     length_tolerance,
     matches,
 )
-from ..metrics import STRAYS, kth_largest, layer_depths
+from ..metrics import STRAYS, column_bed_depths, kth_largest, layer_depths
 from ..plotting import pyplot, save_figure
 from ..probe import Probe, phase_density
 
@@ -188,6 +189,7 @@ class ErosionalDamBreakProbe(Probe):
         scene = self.scene_values(case)
         self.gate_x, self.h0 = scene["gate_x"].value, scene["water_depth"].value
         self.bed_thickness = scene["bed_thickness"].value
+        self.sub_grid_bed = any(m.erosion is not None and m.erosion.bed_load != "none" for m in case.materials.values())
         if self.gate_x is None or self.h0 is None:
             raise ValueError(
                 "erosional_dam_break analysis: the scene has no rectangular water block upstream of the dam to take "
@@ -294,6 +296,8 @@ class ErosionalDamBreakProbe(Probe):
         xw = s.x[water, 0]
         front = kth_largest(xw, STRAYS) + 0.5 * self.dl - self.gate_x
         bed, depth = layer_depths(s.x, s.kind, self.x0, self.n_strips, self.width, self.dl)
+        if self.sub_grid_bed:  # the bed load moves whole columns below the particle scale (E7)
+            bed = column_bed_depths(s.x, s.kind, self.x0, self.y0, self.n_strips, self.width, self.dl)
         scour = (self.bed_thickness or 0.0) - float(bed[self.at_gate].mean())
         sed = s.kind == Kind.SEDIMENT
         mobile = np.hypot(s.v[sed, 0], s.v[sed, 1]) > self.u_mobile
@@ -546,7 +550,8 @@ class ErosionalDamBreakProbe(Probe):
             f.write(
                 f"# bed interface z_b(x) and water surface eta(x) [m] above y = {self.y0:g} m, "
                 f"on strips {self.width:g} m wide "
-                "(volume-equivalent: dl^2 x particle count / strip width); x = strip centre [m];\n"
+                "(volume-equivalent: dl^2 x particle count / strip width; with a bed load the bed from its "
+                "columns' tops); x = strip centre [m];\n"
                 "# zb_t<T>, eta_t<T>: first sample with t >= T s, sampled at "
                 + ", ".join(f"{self.profiles[k][0]:.6g}" for k in keys)
                 + " s\n"
