@@ -27,9 +27,11 @@
 # band over m (C_f 0.005-0.02): front/Ritter 0.54-0.63, scour at the gate 4.0-7.3 mm, surface 41.5-43.6 mm; and the
 # same model resisted by this bed's own bed-shear law (log law over the depth, k_s = 3 d; metrics *_log_law_reference_*):
 # front/Ritter 0.54-0.58 / 0.52-0.54 / 0.50-0.51 / 0.49 at 0.25-1 s, scour 3.3-7.1 mm (docs/validation.md 1.1, 5.6).
-# Known limit: with the smooth phase interface (numerics.phase_interface auto, session 10) the front at 1 s is 0.40 /
-# 0.39 of Ritter at dl = 1 cm / 5 mm (0.30 / 0.35 with the particle form), below the band (docs/numerics.md, "Where
-# the front's momentum goes").
+# Bed load (model E7, session 20): the bed is held whole and the equilibrium sheet of the two-layer model, carried
+# between strips (an Exner balance), moves each strip's column of grains below the particle scale, so the eroded bed
+# stays smooth.  Against the grains moving as particles (E3, bed_load: none) at dl = 1 cm / 5 mm / 2.5 mm, front /
+# Ritter at 1 s 0.466 / 0.478 / 0.486 against 0.469 / 0.434 / 0.397, scour at the gate 6.2 / 6.9 / 6.8 mm against
+# 1.3-2.5 mm, no one-particle mounds (docs/numerics.md, "A sub-grid bed load that moves whole columns").
 name: erosional_dambreak_fraccarollo2002
 description: Dam break over a saturated PVC bed, Fraccarollo & Capart (2002) / Jafari Nodoushan et al. (2016)
 domain: {lo: [0.0, 0.0], hi: [2.5, 0.3]}
@@ -51,7 +53,7 @@ materials:
       papanastasiou_m: 50.0
       mu_max: 100.0
       elasticity: {shear_modulus: auto}
-    erosion: {grain_diameter: 0.0035, bed_shear: true}
+    erosion: {grain_diameter: 0.0035, bed_shear: true, bed_load: sheet}
 geometry:
   walls: {left: true, right: true, bottom: true, top: false, slip: no_slip}
   blocks:

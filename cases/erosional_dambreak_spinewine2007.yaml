@@ -31,7 +31,7 @@ materials:
       papanastasiou_m: 50.0
       mu_max: 100.0
       elasticity: {shear_modulus: auto}
-    erosion: {grain_diameter: 0.00189, bed_shear: true}
+    erosion: {grain_diameter: 0.00189, bed_shear: true, bed_load: sheet}  # model E7, as Fraccarollo & Capart's
 geometry:
   walls: {left: true, right: true, bottom: true, top: false, slip: no_slip}
   blocks:

@@ -26,6 +26,8 @@ WATER = CASES / "dambreak_water.yaml"
 POISEUILLE = CASES / "poiseuille_bingham.yaml"
 COLLAPSE = CASES / "granular_collapse_lajeunesse2005.yaml"
 EROSIONAL = CASES / "erosional_dambreak_fraccarollo2002.yaml"
+# the erosional case with its bed grains moving as particles (E3) instead of its bed load (E7)
+PARTICLE_BED = "materials.pvc_bed.erosion.bed_load=none"
 TWO_LAYER = CASES / "two_layer_rest.yaml"
 HYDROSTATIC = CASES / "hydrostatic_tank.yaml"
 COARSE = ["numerics.dl=0.0073"]  # a/20: ~1,800 particles, ~1,000 steps per 0.06 s

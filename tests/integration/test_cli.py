@@ -13,7 +13,7 @@ from wcmps_cli.config import load_case
 from wcmps_cli.io.checkpoint import write_checkpoint
 from wcmps_cli.runner import Run
 
-from ..helpers import EROSIONAL, ROOT, case_files, coarse_case, study_files
+from ..helpers import EROSIONAL, PARTICLE_BED, ROOT, case_files, coarse_case, study_files
 
 pytestmark = pytest.mark.integration
 
@@ -128,8 +128,11 @@ def test_budget_of_a_checkpoint(checkpoints):
 @pytest.mark.slow
 def test_the_budget_of_water_over_a_mobile_bed_has_the_wall_functions_line(tmp_path):
     """The bed-shear wall function (E5) is a line of the region's budget: it holds the water back (-x) and does
-    negative work on it; the surface grains' share goes to the sediment's budget."""
-    run = Run(load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.4", "output.frame_interval=null"]))
+    negative work on it; the surface grains' share goes to the sediment's budget (the bed's grains moving as
+    particles, E3: under the bed load, E7, every grain is held and the hold takes that share)."""
+    sets = ["numerics.dl=0.01", "numerics.end_time=0.4", "output.frame_interval=null", PARTICLE_BED]
+    case = load_case(EROSIONAL, sets)
+    run = Run(case)
     run.run(until=0.3)
     path = write_checkpoint(tmp_path / "checkpoint_000000001.h5", run.checkpoint())
     lines = {}

@@ -13,7 +13,7 @@ from wcmps_cli.config import load_case
 from wcmps_cli.io.run_folder import RunFolder
 from wcmps_cli.runner import Run, execute
 
-from ..helpers import COLLAPSE, EROSIONAL, coarse_case
+from ..helpers import COLLAPSE, EROSIONAL, PARTICLE_BED, coarse_case
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -54,8 +54,9 @@ def test_the_budget_is_written_to_the_run_folder(tmp_path):
 def test_the_erosional_budget_names_the_bed_shear_and_the_mixed_damping():
     """Water over a mobile bed: the bed-shear wall function (E5) is a term of its own, and it only dissipates
     (tau_b acts along u_w - u_b: the water loses tau_b . u_w, the surface grain gains tau_b . u_b); the auto
-    artificial viscosity is the Laplacian in the water and the corrected form in the sediment."""
-    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.2"])
+    artificial viscosity is the Laplacian in the water and the corrected form in the sediment (the bed's grains
+    moving as particles, E3: under the bed load, E7, they are all held)."""
+    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.2", PARTICLE_BED])
     run = Run(case)
     assert run.sim.plan.artificial_viscosity == ArtificialViscosity.MIXED
     run.run()

@@ -10,7 +10,7 @@ from wcmps_cli.codes import Kind
 from wcmps_cli.config import load_case
 from wcmps_cli.runner import Run, frame_data
 
-from ..helpers import EROSIONAL, TWO_LAYER, run_and_resume
+from ..helpers import EROSIONAL, PARTICLE_BED, TWO_LAYER, run_and_resume
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -18,8 +18,8 @@ ERODES = "materials.pvc_bed.erosion={grain_diameter: 0.0035}"
 
 
 def test_the_bed_ahead_of_the_water_rests_and_only_its_surface_is_eroded():
-    """Erosional dam break as shipped (erosion with the bed shear, E1-E5) at dl = 1 cm to 0.25 s (the wave has run
-    ~0.23 m past the gate).
+    """Erosional dam break with its grains moving as particles (erosion with the bed shear, E1-E5; the case ships
+    with the bed load E7 since session 20) at dl = 1 cm to 0.25 s (the wave has run ~0.23 m past the gate).
 
     Bound from issue 12: sediment more than 2 dl ahead of the leading water stays within 0.5 dl of its start
     (without erosion this case moves 7 % of it by more than dl/2 by t = 1 s, up to 0.9 dl).  Under the wave only a
@@ -27,7 +27,9 @@ def test_the_bed_ahead_of_the_water_rests_and_only_its_surface_is_eroded():
     the water leaves the gate fast, theta ~ 1-3, the sheet-flow layer 10 theta d reaches the floor: measured
     0.06 dl there), and at rest ahead of the wave.
     """
-    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.25", "analysis.profile_times=[0.25]"])
+    case = load_case(
+        EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.25", "analysis.profile_times=[0.25]", PARTICLE_BED]
+    )
     run = Run(case)
     x0 = run.sim.state.x.copy()
     pid0 = run.sim.state.pid.copy()
@@ -47,6 +49,34 @@ def test_the_bed_ahead_of_the_water_rests_and_only_its_surface_is_eroded():
     held = frame_data(run.sim)["held"]  # the frames show which grains rest
     assert np.all(held[s.kind != Kind.SEDIMENT] == 0) and np.all(s.v[held == 1] == 0.0)
     assert 0.5 < held[s.kind == Kind.SEDIMENT].mean() < 1.0
+
+
+def test_the_bed_load_lowers_the_bed_at_the_gate_in_whole_columns_and_nothing_ahead_moves():
+    """The case as shipped, with the bed load (E7), at dl = 1 cm to 0.25 s: every grain is held (u = 0); each
+    column keeps its lattice spacing (the load moves it as a whole); the bed at the gate is lowered, below the
+    particle scale, with no one-particle rise behind the front; nothing ahead of the water moves; masses exact.
+    Measured (session 20): scour 4.1 mm, no rises, the bed ahead moved 0 dl at 0.25 s."""
+    case = load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.25", "analysis.profile_times=[0.25]"])
+    run = Run(case)
+    assert run.sim.plan.bed_load
+    run.run()
+    m = run.metrics()
+    assert m["mass_change_water"] == 0.0 and m["mass_change_sediment"] == 0.0
+    assert m["ahead_sediment_moved_fraction"] == 0.0 and m["ahead_sediment_max_displacement_over_dl"] < 0.5
+    assert 0.2 * case.numerics.dl < m["scour_at_gate_m_t0.25"] < case.numerics.dl  # lowered, below a spacing
+    assert m["bed_rises_m_t0.25"] == 0.0
+    s = run.sim.state
+    sed = s.kind == Kind.SEDIMENT
+    assert np.all(s.v[sed] == 0.0)
+    dl = case.numerics.dl
+    column = np.floor(s.x[sed, 0] / dl).astype(int)
+    y = s.x[sed, 1]
+    for c in np.unique(column):
+        rows = np.sort(y[column == c])
+        np.testing.assert_allclose(np.diff(rows), dl, rtol=0, atol=1e-9 * dl)  # no grain squeezed or pulled apart
+    lowered = run.sim.wk.bed_offset.sum(axis=1)
+    assert lowered.min() < -0.2 * dl and lowered.max() > 0.2 * dl  # eroded at the gate, laid down downstream
+    assert abs(lowered.sum()) < 1e-12  # the load carries the bed's volume, it does not make it
 
 
 @pytest.mark.parametrize("shear_velocity", ["depth_averaged", "first_particle"])

@@ -13,15 +13,16 @@ from wcmps_cli.io.checkpoint import list_checkpoints, read_checkpoint
 from wcmps_cli.io.run_folder import RunFolder
 from wcmps_cli.runner import Run, execute
 
-from ..helpers import EROSIONAL, HYDROSTATIC
+from ..helpers import EROSIONAL, HYDROSTATIC, PARTICLE_BED
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
 
 def test_water_over_a_mobile_bed_closes_per_kind_and_names_the_exchange():
     """Dam break over an eroding bed: each kind's impulses add up to its momentum change; the wall function's pair is
-    equal and opposite; the water is driven by its pressure and braked by the viscous terms (bed shear among them)."""
-    run = Run(load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.2"]))
+    equal and opposite; the water is driven by its pressure and braked by the viscous terms (bed shear among them).
+    The bed's grains move as particles (E3), so the wall function's pair has a free grain on its bed side."""
+    run = Run(load_case(EROSIONAL, ["numerics.dl=0.01", "numerics.end_time=0.2", PARTICLE_BED]))
     run.run()
     m = run.summary()["momentum"]
     assert set(m) == {"fluid", "sediment"}

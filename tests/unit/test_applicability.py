@@ -19,7 +19,7 @@ from wcmps_cli.analysis.registry import analysis_conflicts, make_probe
 from wcmps_cli.analysis.study import markdown_table, skipped_column
 from wcmps_cli.config import load_case
 
-from ..helpers import CASES, COLLAPSE, EROSIONAL, HYDROSTATIC, POISEUILLE, STUDIES, TWO_LAYER, WATER
+from ..helpers import CASES, COLLAPSE, EROSIONAL, HYDROSTATIC, PARTICLE_BED, POISEUILLE, STUDIES, TWO_LAYER, WATER
 
 pytestmark = pytest.mark.unit
 
@@ -289,7 +289,8 @@ def test_the_bed_shear_laws_band_lies_below_the_frictionless_one_and_needs_the_l
 
 
 def test_the_band_needs_a_bed_of_grains_with_a_friction_angle_and_scales_with_the_depth():
-    plain = load_case(EROSIONAL, [*COARSE_REFERENCE, "materials.pvc_bed.rheology={model: newtonian, viscosity: 1.0}"])
+    newtonian = ["materials.pvc_bed.rheology={model: newtonian, viscosity: 1.0}", PARTICLE_BED]  # no friction angle
+    plain = load_case(EROSIONAL, [*COARSE_REFERENCE, *newtonian])
     probe = make_probe(plain)
     assert list(probe.skipped) == ["*reference*"] and "has no friction angle" in probe.skipped["*reference*"]
     m = erosional_metrics(probe, 0.5)

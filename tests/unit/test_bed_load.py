@@ -174,6 +174,7 @@ def test_the_case_option_sets_the_law_and_holds_the_bed():
     )
     assert (law, threshold) == (1, 0.047)  # the law's own
     assert rate == pytest.approx(8.0 * math.sqrt(0.54 * 9.81 * 0.0035**3) / bed.solid_fraction)
-    assert not build_plan(load_case(EROSIONAL)).bed_load
+    assert build_plan(load_case(EROSIONAL)).bed_load  # the case ships with it (session 20)
+    assert not build_plan(load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=none"])).bed_load
     with pytest.raises(CaseError, match="bed_load"):
         load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=dunes"])
