@@ -175,7 +175,7 @@ class Energy(IntEnum):
     STEPS = 7  # steps accumulated
     BED_SHEAR = 8  # the bed-shear wall function's share of VISCOUS (E5: on the surface grains and the water above)
     DRAG = 9  # the interphase drag's share of VISCOUS (E6: between the water and the grains in suspension)
-    BED_LOAD = 10  # the potential energy raised by the bed load's exchanges of grains and water (E7; positions only,
+    BED_LOAD = 10  # the potential energy the bed load gives the grains of the columns it moves (E7; positions only,
     #                so it is not in the kinetic energy's split: it is what potential_released and GRAVITY differ by)
 
 

@@ -133,7 +133,8 @@ class Erosion(NamedTuple):
     drag: np.ndarray  # (n_phases,) int64: 1 where the grains in suspension feel the water's drag (E6)
     phi: np.ndarray  # (n_phases,) grain volume fraction [-] (the drag law's)
     bed_load_law: np.ndarray  # (n_phases,) int64: 0 none, 1 Phi = a (theta - theta_c)^1.5, 2 the equilibrium sheet (E7)
-    bed_load_rate: np.ndarray  # (n_phases,) law 1: a sqrt((s - 1) g d^3) / phi_s [m^2/s]; 2: d / (phi_s tan phi) [m]
+    bed_load_rate: np.ndarray  # (n_phases,) law 1: a sqrt((s - 1) g d^3) / phi_s [m^2/s] (law 2: 0)
+    bed_load_sheet: np.ndarray  # (n_phases,) d / (phi_s tan phi): the moving layer's depth per Shields number [m]
     bed_load_threshold: np.ndarray  # (n_phases,) the law's threshold Shields number [-]
     bed_load_slope: np.ndarray  # (n_phases,) 1 / tan(phi): the bed slope's share of the bed load (E7) [-]
     rho_w: float  # density of the eroding water [kg/m^3]
@@ -510,19 +511,21 @@ def sheet_coefficient(material) -> float:
     return 0.0
 
 
-def bed_load_law(m, g: float, rho_w: float, theta_c: float) -> tuple[int, float, float]:
-    """(law, rate, threshold) of material m's bed load (model E7, :func:`~wcmps_cli.physics.bed_mobility.
-    carry_bed_load`): (0, 0, 0) without one; law 1, Phi = a (theta - theta_c)^1.5 with the law's own a and theta_c,
-    rate = a sqrt((s - 1) g d^3) / phi_s [m^2/s of bed]; law 2, the equilibrium sheet, rate = d / (phi_s tan phi)
-    [m], above the bed's critical Shields number theta_c (so that a bed under slow water rests)."""
+def bed_load_law(m, g: float, rho_w: float, theta_c: float) -> tuple[int, float, float, float]:
+    """(law, rate, sheet, threshold) of material m's bed load (model E7, :func:`~wcmps_cli.physics.bed_mobility.
+    carry_bed_load`): zeros without one; law 1, Phi = a (theta - theta_c)^1.5 with the law's own a and theta_c,
+    rate = a sqrt((s - 1) g d^3) / phi_s [m^2/s of bed]; law 2, the equilibrium sheet, above the bed's critical
+    Shields number theta_c (so that a bed under slow water rests), rate 0; sheet = d / (phi_s tan phi) [m] for both
+    (the moving layer's depth per unit Shields number, of the sheet and of the clear-water factor)."""
     e = m.erosion
     if e is None or e.bed_load == "none":
-        return 0, 0.0, 0.0
+        return 0, 0.0, 0.0, 0.0
     d, phi_s = e.grain_diameter, m.solid_fraction
+    sheet = d / (phi_s * math.tan(math.radians(m.friction_angle)))
     if e.bed_load == "sheet":
-        return 2, d / (phi_s * math.tan(math.radians(m.friction_angle))), theta_c
-    a, theta_c = BED_LOAD_LAWS[e.bed_load]
-    return 1, a * math.sqrt((m.grain_density / rho_w - 1.0) * g * d**3) / phi_s, theta_c
+        return 2, 0.0, sheet, theta_c
+    a, theta_law = BED_LOAD_LAWS[e.bed_load]
+    return 1, a * math.sqrt((m.grain_density / rho_w - 1.0) * g * d**3) / phi_s, sheet, theta_law
 
 
 def _erosion_tables(mats, g: float) -> Erosion:
@@ -534,7 +537,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
     for m in mats:
         e = m.erosion
         if e is None:
-            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0, 0, 0.0, 0.0, 0.0)
+            row = (0, 1.0, 1.0, 1.0, 0, math.inf, 0.0, 0.0, 0.0, 0, 0.0, 0, 0.0, 0.0, 0.0, 0.0)
         else:
             d, rho_g = e.grain_diameter, m.grain_density
             theta_c = (
@@ -543,7 +546,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 else e.critical_shields
             )
             rest = math.sqrt(theta_c * (rho_g / rho_w - 1.0) * g * d) if e.rest_speed == "auto" else e.rest_speed
-            law, rate, theta_law = bed_load_law(m, g, rho_w, theta_c)
+            law, rate, sheet, theta_law = bed_load_law(m, g, rho_w, theta_c)
             row = (
                 1,
                 d,
@@ -558,6 +561,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 m.solid_fraction,
                 law,
                 rate,
+                sheet,
                 theta_law,
                 1.0 / math.tan(math.radians(m.friction_angle)) if law else 0.0,
             )

@@ -17,7 +17,8 @@ study: erosion_terms
 description: >
   The erosional dam break at dl = 1 cm with the terms of the erosion model switched on one at a time.
 base: ../erosional_dambreak_fraccarollo2002.yaml
-set: [numerics.dl=0.01]
+# measured with the grains as particles (E3): the case's bed load (E7, session 20) would hold every grain
+set: [numerics.dl=0.01, materials.pvc_bed.erosion.bed_load=none]
 variants:
   - name: wall_floor
     set: ["domain.lo=[0.0, 0.05]", "materials={water: {density: 1000.0, rheology: {model: newtonian, viscosity: 1.0e-3}}}",

@@ -14,7 +14,8 @@ description: >
   Fraccarollo & Capart at dl = 5 mm over a held bed: flat, one bump, the three bumps of the eroded bed; each with and
   without the bed shear.
 base: ../erosional_dambreak_fraccarollo2002.yaml
-set: [materials.pvc_bed.erosion.critical_shields=1000.0]
+# measured with the grains as particles (E3): the case's bed load (E7, session 20) would hold every grain
+set: [materials.pvc_bed.erosion.critical_shields=1000.0, materials.pvc_bed.erosion.bed_load=none]
 variants:
   - name: flat
     label: the bed held, flat

@@ -11,6 +11,8 @@ description: >
   Fraccarollo & Capart at dl = 5 mm: the bed held with and without the bed-shear law, and with k_s = d, against
   the shipped eroding bed.
 base: ../erosional_dambreak_fraccarollo2002.yaml
+# measured with the grains as particles (E3): the case's bed load (E7, session 20) would hold every grain
+set: [materials.pvc_bed.erosion.bed_load=none]
 variants:
   - name: held_no_bed_shear
     set: [materials.pvc_bed.erosion.critical_shields=1000, materials.pvc_bed.erosion.bed_shear=false]

@@ -10,6 +10,8 @@ description: >
   Fraccarollo & Capart at dl = 5 mm: the shipped Herschel-Bulkley bed and a mu(I) bed, each with and without the
   grains' artificial viscosity.
 base: ../erosional_dambreak_fraccarollo2002.yaml
+# measured with the grains as particles (E3): the case's bed load (E7, session 20) would hold every grain
+set: [materials.pvc_bed.erosion.bed_load=none]
 variants:
   - name: shipped
     label: the case as shipped

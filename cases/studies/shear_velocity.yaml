@@ -13,6 +13,8 @@ study: shear_velocity
 description: >
   The erosional dam break with the wall function's log law at the first water particle or over the water depth.
 base: ../erosional_dambreak_fraccarollo2002.yaml
+# measured with the grains as particles (E3): the case's bed load (E7, session 20) would hold every grain
+set: [materials.pvc_bed.erosion.bed_load=none]
 variants:
   - name: first_particle
     set: [materials.pvc_bed.erosion.shear_velocity=first_particle]

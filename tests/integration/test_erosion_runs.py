@@ -80,12 +80,13 @@ def test_the_bed_load_lowers_the_bed_at_the_gate_in_whole_columns_and_nothing_ah
 
 
 @pytest.mark.parametrize("shear_velocity", ["depth_averaged", "first_particle"])
-def test_a_bed_under_still_water_is_held_and_the_tank_stays_hydrostatic(shear_velocity):
+@pytest.mark.parametrize("bed_load", ["none", "sheet"])
+def test_a_bed_under_still_water_is_held_and_the_tank_stays_hydrostatic(shear_velocity, bed_load):
     """Two-layer tank (dl = 1 cm) with an eroding bed: still water does not shear the bed, so every grain rests and
-    the water keeps the tolerances of the two-layer rest test: speeds within 1 % of sqrt(g H), pressure within the
-    first-order free-surface error dl/h of its own depth h = 0.1 m (measured 0.051; 0.061 over the bed that is not
-    held).  The held bed is a rigid body: its pressure is the EOS pressure of its initial lattice, not the
-    hydrostatic one, so only the water's pressure is compared."""
+    the water keeps the tolerances of the two-layer rest test, with or without the bed load (E7): speeds within 1 %
+    of sqrt(g H), pressure within the first-order free-surface error dl/h of its own depth h = 0.1 m (measured
+    0.051; 0.061 over the bed that is not held).  The held bed is a rigid body: its pressure is the EOS pressure of
+    its initial lattice, not the hydrostatic one, so only the water's pressure is compared."""
     case = load_case(
         TWO_LAYER,
         [
@@ -93,10 +94,13 @@ def test_a_bed_under_still_water_is_held_and_the_tank_stays_hydrostatic(shear_ve
             "output.frame_interval=null",
             ERODES,
             f"materials.pvc_bed.erosion.shear_velocity={shear_velocity}",
+            f"materials.pvc_bed.erosion.bed_load={bed_load}",
         ],
     )
     run = Run(case)
     run.run()
+    if bed_load != "none":  # still water carries no load: no column moves (E7)
+        assert run.sim.plan.bed_load and np.all(run.sim.wk.bed_offset == 0.0)
     m = run.metrics()
     assert m["pressure_l2_rel_water"] < case.numerics.dl / 0.1
     assert m["max_speed_over_sqrt_gH"] < 0.01

@@ -57,15 +57,15 @@ def bed_row(periodic=False):
                 period=N_STRIPS * DL if periodic else 0.0)  # fmt: skip
 
 
-def carry(row, theta, offset, law=1, rate=1e-3, threshold=0.0, slope=0.0, half_width=0, dt=0.01):
+def carry(row, theta, offset, law=1, rate=1e-3, sheet=0.0, threshold=0.0, slope=0.0, half_width=0, dt=0.01):
     """One call of carry_bed_load on ``row`` with Shields numbers ``theta`` (the bed shear along +x)."""
     stress = np.zeros((len(row["x"]), 3))
     shear = np.column_stack([np.ones(N_STRIPS), np.zeros(N_STRIPS)])
     tab = lambda a: np.array([a, 0.0])  # noqa: E731  (phase 0 carries, water does not)
     return bm.carry_bed_load(
         row["x"], row["v"], stress, row["held"], row["kind"], row["phase"], RHO, DL, 0.0, G, dt, row["period"],
-        np.array([law, 0]), tab(rate), tab(threshold), tab(slope), half_width, row["pair"], np.asarray(theta, float),
-        shear, row["top"], offset, row["start"], row["order"],
+        np.array([law, 0]), tab(rate), tab(sheet), tab(threshold), tab(slope), half_width, row["pair"],
+        np.asarray(theta, float), shear, row["top"], offset, row["start"], row["order"],
     )  # fmt: skip
 
 
@@ -146,16 +146,16 @@ def test_the_sheet_law_carries_the_coulomb_sheet_at_the_water_speed_by_the_clear
     theta = np.zeros(N_STRIPS)
     theta[3] = 0.3  # one strip carries: h_s = 6.3 mm under 6 cm of water at 1 m/s
     dt = 1e-3
-    carry(row, theta, offset, law=2, rate=rate, threshold=0.043, dt=dt)
+    carry(row, theta, offset, law=2, sheet=rate, threshold=0.043, dt=dt)
     h_s, h = rate * (0.3 - 0.043), N_WATER * DL  # the sheet's depth under the water's, above the bed's surface
     assert offset[3].sum() == pytest.approx(-dt * h_s * (1.0 - h_s / h) * 1.0 / DL)
     assert offset[4].sum() == pytest.approx(-offset[3].sum())
     deep = np.zeros((N_STRIPS, 2))
     theta[3] = 1.5 * N_WATER * DL / rate  # a sheet deeper than the water: no clear water drives it, no load
-    carry(bed_row(periodic=True), theta, deep, law=2, rate=rate, dt=dt)
+    carry(bed_row(periodic=True), theta, deep, law=2, sheet=rate, dt=dt)
     np.testing.assert_array_equal(deep, 0.0)
     slow = np.zeros((N_STRIPS, 2))
-    carry(bed_row(periodic=True), np.full(N_STRIPS, 0.04), slow, law=2, rate=rate, threshold=0.043, dt=dt)
+    carry(bed_row(periodic=True), np.full(N_STRIPS, 0.04), slow, law=2, sheet=rate, threshold=0.043, dt=dt)
     np.testing.assert_array_equal(slow, 0.0)  # below the critical Shields number the bed rests
 
 
@@ -163,16 +163,17 @@ def test_the_case_option_sets_the_law_and_holds_the_bed():
     case = load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=sheet", "numerics.dl=0.01"])
     assert build_plan(case).bed_load
     bed = case.materials["pvc_bed"]
-    law, rate, threshold = bed_load_law(bed, 9.81, 1000.0, 0.043)
+    coulomb = 0.0035 / (bed.solid_fraction * math.tan(math.radians(bed.friction_angle)))
+    law, rate, sheet, threshold = bed_load_law(bed, 9.81, 1000.0, 0.043)
     assert law == 2 and threshold == 0.043  # the bed's critical Shields number
-    assert rate == pytest.approx(0.0035 / (bed.solid_fraction * math.tan(math.radians(bed.friction_angle))))
-    law, rate, threshold = bed_load_law(
+    assert rate == 0.0 and sheet == pytest.approx(coulomb)
+    law, rate, sheet, threshold = bed_load_law(
         load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=meyer_peter_mueller"]).materials["pvc_bed"],
         9.81,
         1000.0,
         0.043,
     )
-    assert (law, threshold) == (1, 0.047)  # the law's own
+    assert (law, threshold) == (1, 0.047) and sheet == pytest.approx(coulomb)  # the law's own threshold
     assert rate == pytest.approx(8.0 * math.sqrt(0.54 * 9.81 * 0.0035**3) / bed.solid_fraction)
     assert build_plan(load_case(EROSIONAL)).bed_load  # the case ships with it (session 20)
     assert not build_plan(load_case(EROSIONAL, ["materials.pvc_bed.erosion.bed_load=none"])).bed_load

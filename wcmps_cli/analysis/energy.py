@@ -14,8 +14,8 @@ slots :class:`~wcmps_cli.codes.Energy`); their sum is the change of the kinetic 
   ``collisions``, ``bed_hold`` (grains stopped by the bed-mobility term), ``bed_shear`` (the bed-shear wall
   function's share of ``viscous``: the work of tau_b on the water above the bed and on the surface grains, model E5),
   ``interphase_drag`` (the drag's share of ``viscous``, between the water and the grains in suspension, model E6);
-- ``bed_load_lift``: the potential energy raised by the bed load's exchanges of grains and water (model E7), which
-  move particles without a velocity, so it is not a work of the kinetic energy's split;
+- ``bed_load_lift``: the potential energy the bed load gives the grains whose columns it moves (model E7), which
+  move without a velocity, so it is not a work of the kinetic energy's split;
 - ``dissipated`` = gravity work - kinetic energy gained, ``closure`` = the budget's residual relative to it;
 - ``shares``: each term's part of ``dissipated``, and ``numerical``: the part of the terms that are not physics
   (artificial viscosity, pressure work with the bulk viscosity, collisions; the Laplacian artificial viscosity is
@@ -44,7 +44,7 @@ TERMS = {  # column -> Energy slot
     "bed_shear": Energy.BED_SHEAR,
     "interphase_drag": Energy.DRAG,
 }
-# Not a work: the potential energy that the bed load's exchanges of grains and water raise (model E7).  It is what
+# Not a work: the potential energy the bed load gives the grains of the columns it moves (model E7).  It is what
 # potential_released falls short of the work of gravity by, beside the time discretisation.
 LIFT = "bed_load_lift"
 COLUMNS = ("t", "kinetic", "potential_released", *TERMS, LIFT)  # of a sample row (energy.csv)

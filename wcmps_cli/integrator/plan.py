@@ -245,8 +245,8 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
         steps.append(
             (
                 "bed load",
-                "Exner balance of a transport law's flux between strips; a strip half a spacing low gives its surface "
-                "grain to the one half a spacing high, for the water particle on its bed (E7)",
+                "Exner balance of a transport law's flux between strips, which moves each strip's column of held "
+                "grains up or down as a whole (E7)",
             )
         )
     if plan.gate:

@@ -257,21 +257,23 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
 
 @njit(cache=True)
 def carry_bed_load(
-    x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, threshold, slope_factor, half_width,
+    x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, coulomb, threshold, slope_factor,
+    half_width,
     pair, theta, shear, top, offset, strip_start, strip_order,
 ):  # fmt: skip
     """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
 
     1. Per strip s with an eroding surface grain (``pair[s]`` of :func:`bed_shields_number`), the bed-load flux
        along x [m^2/s of bed: the grains' volume over phi_s] of the law of the grain's phase, along the bed shear:
-       - law 1, a transport law Phi = a (theta - theta_c)^1.5: q = rate (theta - threshold)^1.5 with
-         rate = a sqrt((s - 1) g d^3) / phi_s (Meyer-Peter & Mueller 1948, Wong & Parker 2006, Wilson 1987);
+       - law 1, a transport law Phi = a (theta - theta_c)^1.5: q = rate (theta - threshold)^1.5 (1 - h_s / h)_+
+         with rate = a sqrt((s - 1) g d^3) / phi_s (Meyer-Peter & Mueller 1948, Wong & Parker 2006, Wilson
+         1987) and h_s the depth of law 2's sheet at the same excess;
        - law 2, the equilibrium sheet of the two-layer model (Capart & Young 1998, Fraccarollo & Capart 2002):
          a layer at the bed's concentration, h_s = (theta - theta_c) d / (phi_s tan phi) deep (its Coulomb
          resistance (rho_g - rho_w) g phi_s h_s tan phi balances what tau_b exceeds the critical stress by),
          carried at the water's speed U = |u_w - u_b| times the clear water's share (1 - h_s / h) of the depth h
-         above the bed, 0 where the sheet would fill the water: q = h_s (1 - h_s / h)_+ U, h_s = rate (theta -
-         threshold), rate = d / (phi_s tan phi) [m], the threshold the bed's critical Shields number.  The
+         above the bed, 0 where the sheet would fill the water: q = h_s (1 - h_s / h)_+ U, h_s = coulomb (theta -
+         threshold), coulomb = d / (phi_s tan phi) [m], the threshold the bed's critical Shields number.  The
          two-layer model has no such factor (its sheet carries at U to the front, where h -> 0); without it
          the load stops at the front's edge, the bed rises there in a step, and under the supercritical wave that
          step grows into a mound (docs/numerics.md, "A sub-grid bed load that moves whole columns").
@@ -297,7 +299,7 @@ def carry_bed_load(
     exchange.  Masses are exact (no particle is made or lost); the grains move without a velocity, so the
     potential energy the moves raise, sum rho_g dl^2 (-g . dx), is returned as a budget line of its own.
 
-    law, rate, threshold, slope_factor : (n_phases,); pair, theta, shear, top : per strip from
+    law, rate, coulomb, threshold, slope_factor : (n_phases,); pair, theta, shear, top : per strip from
     :func:`bed_shields_number`; strip_start, strip_order : the strips' particles (:func:`~wcmps_cli.physics.
     rheology.bin_strips`).  Returns (the potential energy raised [J/m], the number of exchanges).
     """
@@ -319,13 +321,13 @@ def carry_bed_load(
         tau = math.hypot(shear[s, 0], shear[s, 1])
         if law[k] == 0 or excess <= 0.0 or tau <= 0.0:
             continue
+        sheet = coulomb[k] * excess  # the depth of the moving layer, h_s [m]
+        clear = max(1.0 - sheet / depth, 0.0)  # the clear water's share of the depth, which drives the layer
         if law[k] == 2:
-            sheet = rate[k] * excess  # the sheet's depth h_s [m]
-            clear = max(1.0 - sheet / depth, 0.0)  # the clear water's share of the depth, which drives the sheet
             jw = pair[s, 0]
             q = sheet * clear * math.hypot(v[jw, 0] - v[jb, 0], v[jw, 1] - v[jb, 1])
         else:
-            q = rate[k] * excess**1.5
+            q = rate[k] * excess**1.5 * clear
         q_strip[s] = q * shear[s, 0] / tau
     q = np.zeros(ns)
     for s in range(ns):
