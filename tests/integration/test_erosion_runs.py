@@ -77,6 +77,12 @@ def test_the_bed_load_lowers_the_bed_at_the_gate_in_whole_columns_and_nothing_ah
     lowered = run.sim.wk.bed_offset.sum(axis=1)
     assert lowered.min() < -0.2 * dl and lowered.max() > 0.2 * dl  # eroded at the gate, laid down downstream
     assert abs(lowered.sum()) < 1e-12  # the load carries the bed's volume, it does not make it
+    summary = run.summary()
+    energy = summary["energy"]
+    assert abs(energy["closure"]) < 1e-9  # the columns' moves are not a work: they are a budget line of their own
+    assert energy["bed_load_lift"] != 0.0 and abs(energy["bed_load_lift"]) < 0.05 * energy["dissipated"]
+    for kind in summary["momentum"].values():  # moved without a velocity, the grains take no momentum
+        assert max(abs(c) for c in kind["closure"]) < 1e-9
 
 
 @pytest.mark.parametrize("shear_velocity", ["depth_averaged", "first_particle"])
