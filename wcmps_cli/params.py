@@ -507,8 +507,15 @@ def sheet_coefficient(material) -> float:
     if depth == "sheet_flow":
         return SHEET_FLOW
     if depth == "coulomb":
-        return 1.0 / (material.solid_fraction * math.tan(math.radians(material.friction_angle)))
+        return coulomb_depth(material)
     return 0.0
+
+
+def coulomb_depth(material) -> float:
+    """1 / (phi_s tan phi) [-]: the depth b / (theta d) at which an eroding bed's Coulomb strength tan phi
+    (rho_g - rho_w) g phi_s b equals the bed shear stress theta (rho_g - rho_w) g d (the equilibrium sheet of the
+    two-layer model; E3's ``mobile_depth: coulomb`` and E7's sheet)."""
+    return 1.0 / (material.solid_fraction * math.tan(math.radians(material.friction_angle)))
 
 
 def bed_load_law(m, g: float, rho_w: float, theta_c: float) -> tuple[int, float, float, float]:
@@ -521,7 +528,7 @@ def bed_load_law(m, g: float, rho_w: float, theta_c: float) -> tuple[int, float,
     if e is None or e.bed_load == "none":
         return 0, 0.0, 0.0, 0.0
     d, phi_s = e.grain_diameter, m.solid_fraction
-    sheet = d / (phi_s * math.tan(math.radians(m.friction_angle)))
+    sheet = d * coulomb_depth(m)
     if e.bed_load == "sheet":
         return 2, 0.0, sheet, theta_c
     a, theta_law = BED_LOAD_LAWS[e.bed_load]

@@ -258,8 +258,7 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
 @njit(cache=True)
 def carry_bed_load(
     x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, coulomb, threshold, slope_factor,
-    half_width,
-    pair, theta, shear, top, offset, strip_start, strip_order,
+    half_width, pair, theta, shear, top, offset, strip_start, strip_order,
 ):  # fmt: skip
     """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
 
