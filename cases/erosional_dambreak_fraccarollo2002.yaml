@@ -30,7 +30,7 @@
 # Bed load (model E7, session 20): the bed is held whole and the equilibrium sheet of the two-layer model, carried
 # between strips (an Exner balance), moves each strip's column of grains below the particle scale, so the eroded bed
 # stays smooth.  Against the grains moving as particles (E3, bed_load: none) at dl = 1 cm / 5 mm / 2.5 mm, front /
-# Ritter at 1 s 0.475 / 0.478 / 0.487 against 0.469 / 0.434 / 0.397, scour at the gate 6.1 / 6.9 / 7.1 mm against
+# Ritter at 1 s 0.468 / 0.476 / 0.488 against 0.469 / 0.434 / 0.397, scour at the gate 6.3 / 6.3 / 6.9 mm against
 # 1.3-2.5 mm, no one-particle mounds (docs/numerics.md, "A sub-grid bed load that moves whole columns").
 name: erosional_dambreak_fraccarollo2002
 description: Dam break over a saturated PVC bed, Fraccarollo & Capart (2002) / Jafari Nodoushan et al. (2016)

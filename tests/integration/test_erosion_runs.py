@@ -156,8 +156,9 @@ def test_the_still_rows_reuse_their_sums_without_changing_the_run(bed):
     reused.run()
     plain.run()
     assert reused.clock.step == plain.clock.step > 1000
-    floor = 0.2 if extra else 0.3  # the columns the load moves do not stand still, so fewer rows reuse their sums
-    assert floor < reused.wk.still[: reused.state.n_material].mean() < 1.0  # the reuse path did run
+    # the reuse path did run (measured: 0.34 of the rows with the particle bed, 0.30 with the bed load, whose moved
+    # columns do not stand still); what the test checks is the bit-identity below, not this share
+    assert 0.1 < reused.wk.still[: reused.state.n_material].mean() < 1.0
     if extra:
         assert np.abs(reused.wk.bed_offset).max() > 0.0
     for name in ("x", "v", "p", "stress"):

@@ -53,7 +53,9 @@ def bed_row(periodic=False):
         pair[s] = (wat[np.argmin(x[wat, 1])], sed[np.argmax(x[sed, 1])])
         top[s] = x[pair[s, 1], 1] + 0.5 * DL
     held = (kind == Kind.SEDIMENT).astype(np.int8)
+    depth = np.full(N_STRIPS, N_WATER * DL)  # the water rows from the bed's surface to (N_SED + N_WATER) dl
     return dict(x=x, v=v, kind=kind, phase=phase, start=start, order=strip_order, pair=pair, top=top, held=held,
+                depth=depth,
                 period=N_STRIPS * DL if periodic else 0.0)  # fmt: skip
 
 
@@ -65,7 +67,7 @@ def carry(row, theta, offset, law=1, rate=1e-3, sheet=0.0, threshold=0.0, slope=
     return bm.carry_bed_load(
         row["x"], row["v"], stress, row["held"], row["kind"], row["phase"], RHO, DL, 0.0, G, dt, row["period"],
         np.array([law, 0]), tab(rate), tab(sheet), tab(threshold), tab(slope), half_width, row["pair"],
-        np.asarray(theta, float), shear, row["top"], offset, row["start"], row["order"],
+        np.asarray(theta, float), shear, row["top"], row["depth"], offset, row["start"], row["order"],
     )  # fmt: skip
 
 

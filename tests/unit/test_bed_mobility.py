@@ -56,12 +56,12 @@ ERODE = np.array([1, 0])  # phase 0 (the sediment of column()) erodes, phase 1 (
 def shields(x, v, kind, phase, ks=0.0105, depth_law=0, dl=DL):
     start, order = np.zeros(2, np.int32), np.zeros(len(x), np.int32)
     bin_strips(x, len(x), 0.0, dl, start, order)
-    top, theta, pair, shear = np.zeros(1), np.zeros(1), np.zeros((1, 2), np.int64), np.zeros((1, 2))
+    top, theta, pair, shear, depth = np.zeros(1), np.zeros(1), np.zeros((1, 2), np.int64), np.zeros((1, 2)), np.zeros(1)
     bm.bed_shields_number(
         x, v, kind, phase, dl, ERODE, np.array([W, 1.0]), np.array([ks, 1.0]), np.array([depth_law, 0]), RHO_W,
-        start, order, top, theta, pair, shear,
+        start, order, top, theta, pair, shear, depth,
     )  # fmt: skip
-    shields.pair, shields.shear = pair[0], shear[0]
+    shields.pair, shields.shear, shields.depth = pair[0], shear[0], depth[0]
     return top[0], theta[0]
 
 
@@ -88,6 +88,7 @@ def test_depth_averaged_log_law_takes_the_water_depth_and_not_the_spacing():
         theta = shields(x, v, kind, phase, depth_law=1, dl=dl)[1]
         u_star = bm.KARMAN * 0.8 / math.log(11 * depth / 0.0105)
         assert theta == pytest.approx(RHO_W * u_star**2 / W, rel=1e-9)
+        assert shields.depth == pytest.approx(depth, rel=1e-12)  # the h it used, kept for the bed load (E7)
         # the first-particle law's height z = dl/2 falls with dl, and its Shields number rises
         first = shields(x, v, kind, phase, dl=dl)[1]
         assert first == pytest.approx(RHO_W * (bm.KARMAN * 0.8 / max(math.log(15 * dl / 0.0105), 1)) ** 2 / W)

@@ -183,8 +183,9 @@ class Erosion(Strict):
         "of grains up or down as a whole, so that its surface moves below the particle scale.  Laws: "
         "meyer_peter_mueller (1948) Phi = 8 (theta - 0.047)^1.5; wong_parker (2006) Phi = 3.97 (theta - 0.0495)^1.5; "
         "wilson (1987, sheet flow) Phi = 12 (theta - 0.047)^1.5; sheet: the equilibrium sheet of the two-layer "
-        "model (Capart & Young 1998), theta d / (phi_s tan phi) deep at the water's speed.  The mobile layer (E3) "
-        "is then off.  none: the bed moves as particles (E3)",
+        "model (Capart & Young 1998), (theta - theta_c) d / (phi_s tan phi) deep at the water's speed.  Each flux "
+        "fades with the clear water's share of the depth above that sheet.  The mobile layer (E3) is then off.  "
+        "none: the bed moves as particles (E3)",
     )
     drag: Literal["none", "di_felice"] = Field(
         "none",

@@ -88,7 +88,7 @@ def van_rijn_critical_shields(d_star: float) -> float:
 @njit(cache=True)
 def bed_shields_number(
     x, v, kind, phase, dl, erodes, submerged_weight, roughness, depth_law, rho_w, strip_start, strip_order, top,
-    theta, pair, shear,
+    theta, pair, shear, depth,
 ):  # fmt: skip
     """Per vertical strip s: the bed surface z_b = top[s] [m] and its Shields number theta[s] [-] (E1-E2).
 
@@ -101,7 +101,8 @@ def bed_shields_number(
     that does not erode (erodes[k] = 0).
     submerged_weight, roughness, depth_law : (n_phases,) (rho_g - rho_w) g d [Pa], k_s [m] and 0/1, read for
     the phase of the surface grain.  pair[s] = (water particle, surface grain) or (-1, -1); shear[s] = the bed
-    shear stress tau_b = rho_w u*^2 along u_w - u_b [Pa] (for :func:`add_bed_shear`).
+    shear stress tau_b = rho_w u*^2 along u_w - u_b [Pa] (for :func:`add_bed_shear`); depth[s] = the water's depth
+    h above z_b (the strip's highest water particle + dl/2 - z_b; 0 without a pair) [m].
     Needs :func:`~wcmps_cli.physics.rheology.bin_strips` first.
     """
     for s in range(strip_start.shape[0] - 1):
@@ -147,6 +148,7 @@ def bed_shields_number(
                 shear[s, 1] = tau_b * duy / du
         top[s] = surface
         theta[s] = th
+        depth[s] = y_top + 0.5 * dl - surface if jw >= 0 and jb >= 0 else 0.0
 
 
 @njit(cache=True, parallel=True)
@@ -258,7 +260,7 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
 @njit(cache=True)
 def carry_bed_load(
     x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, coulomb, threshold, slope_factor,
-    half_width, pair, theta, shear, top, offset, strip_start, strip_order,
+    half_width, pair, theta, shear, top, depth, offset, strip_start, strip_order,
 ):  # fmt: skip
     """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
 
@@ -298,7 +300,7 @@ def carry_bed_load(
     exchange.  Masses are exact (no particle is made or lost); the grains move without a velocity, so the
     potential energy the moves raise, sum rho_g dl^2 (-g . dx), is returned as a budget line of its own.
 
-    law, rate, coulomb, threshold, slope_factor : (n_phases,); pair, theta, shear, top : per strip from
+    law, rate, coulomb, threshold, slope_factor : (n_phases,); pair, theta, shear, top, depth : per strip from
     :func:`bed_shields_number`; strip_start, strip_order : the strips' particles (:func:`~wcmps_cli.physics.
     rheology.bin_strips`).  Returns (the potential energy raised [J/m], the number of exchanges).
     """
@@ -309,19 +311,13 @@ def carry_bed_load(
         jb = pair[s, 1]
         if jb < 0:
             continue
-        y_top = -math.inf
-        for qq in range(strip_start[s], strip_start[s + 1]):
-            j = strip_order[qq]
-            if kind[j] == Kind.FLUID:
-                y_top = max(y_top, x[j, 1])
-        depth = y_top + 0.5 * dl - top[s]
         k = phase[jb]
         excess = theta[s] - threshold[k]
         tau = math.hypot(shear[s, 0], shear[s, 1])
         if law[k] == 0 or excess <= 0.0 or tau <= 0.0:
             continue
         sheet = coulomb[k] * excess  # the depth of the moving layer, h_s [m]
-        clear = max(1.0 - sheet / depth, 0.0)  # the clear water's share of the depth, which drives the layer
+        clear = max(1.0 - sheet / depth[s], 0.0)  # the clear water's share of the depth, which drives the layer
         if law[k] == 2:
             jw = pair[s, 0]
             q = sheet * clear * math.hypot(v[jw, 0] - v[jb, 0], v[jw, 1] - v[jb, 1])
