@@ -7,7 +7,7 @@ import os
 import numba
 import pytest
 
-from .helpers import coarse_case, compile_threads
+from .helpers import coarse_case, compile_threads, is_unit_test, start_generic_compile, wait_for_generic_compile
 from .helpers import water_run_args as _water_run_args
 
 # The tests run the step of some thirty plans: the generic step (one compile for all of them) is cheaper than thirty
@@ -34,3 +34,21 @@ def coarse_dambreak():
 def water_run_args():
     """``run`` arguments for the coarse water dam break into a folder: f(out, *overrides)."""
     return _water_run_args
+
+
+# --------------------------------------------------------------------------- hooks: the generic step, compiled once
+def pytest_configure(config):
+    """On the controller (not in a pytest-xdist worker), before the workers start: helpers.start_generic_compile."""
+    if not hasattr(config, "workerinput"):
+        start_generic_compile()
+
+
+def pytest_collection_modifyitems(config, items):
+    """The unit tests first (a stable sort, the same on every worker), so that they run while the step compiles."""
+    items.sort(key=lambda item: not is_unit_test(item))
+
+
+def pytest_runtest_setup(item):
+    """A test outside tests/unit may run the step: it waits for the background compile (helpers)."""
+    if not is_unit_test(item):
+        wait_for_generic_compile()

@@ -7,6 +7,8 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -156,3 +158,46 @@ SAND = [
     "materials.beads.rheology.grain_diameter=0.0005",
 ]
 SAND_WEDGE = SAND + ["geometry.blocks.0.polygon=[[0.0, 0.0], [0.1, 0.0], [0.0, 0.1]]", "domain.hi=[0.25, 0.11]"]
+
+
+# --------------------------------------------------------------------------- the generic step, compiled once
+# On an empty cache (a fresh clone) every pytest-xdist worker's first run compiled the generic step at the same time,
+# each for one to two minutes of a core: the same work twice.  Instead the controller starts one `wcmps compile` (the
+# generic step) in the background before the workers start (conftest.pytest_configure), the unit tests, which call
+# kernels and not the step, run first, and every other test waits for that compile and loads its result.
+# WCMPS_TEST_PRECOMPILE=0 turns this off.
+COMPILE_DONE = "WCMPS_TEST_COMPILE_DONE"  # environment: the file the background compile writes its exit code to
+COMPILE_WAIT = 900.0  # the longest a test waits for it [s]; after that it compiles what it needs itself
+
+
+def start_generic_compile() -> None:
+    """Start ``wcmps compile`` (the generic step) in the background when the tests use the generic step and the
+    cache lacks it; its exit code goes to the file named by $WCMPS_TEST_COMPILE_DONE, which the workers inherit."""
+    if os.environ.get(COMPILE_DONE) or os.environ.get("WCMPS_TEST_PRECOMPILE", "1") == "0":
+        return
+    if os.environ.get("WCMPS_STEP") != "generic":
+        return
+    from wcmps_cli.integrator import specialise, stepper
+
+    if specialise._has_entries(stepper.advance) is not False:  # cached already, or numba's index cannot be read
+        return
+    done = Path(tempfile.mkdtemp(prefix="wcmps-test-compile-")) / "exit_code"
+    os.environ[COMPILE_DONE] = str(done)
+    wrapper = (  # `wcmps compile`, then its exit code into the file, whatever it was
+        f"import subprocess, sys, pathlib; r = subprocess.call({cli_args('compile')!r}, "
+        "stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL); pathlib.Path(sys.argv[1]).write_text(str(r))"
+    )
+    subprocess.Popen([sys.executable, "-c", wrapper, str(done)], env=cli_env(), cwd=ROOT)
+
+
+def wait_for_generic_compile() -> None:
+    """Return once the background compile of :func:`start_generic_compile` has ended (at once if none runs)."""
+    path = os.environ.get(COMPILE_DONE)
+    deadline = time.monotonic() + COMPILE_WAIT
+    while path and not os.path.exists(path) and time.monotonic() < deadline:
+        time.sleep(0.2)
+
+
+def is_unit_test(item) -> bool:
+    """The pytest item is in tests/unit."""
+    return Path(str(item.fspath)).parent.name == "unit"

@@ -77,7 +77,11 @@ def test_conftest_holds_fixtures_only():
     for node in tree.body:
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
             decorators = [ast.unparse(d) for d in node.decorator_list]
-            assert any(d.startswith("pytest.fixture") for d in decorators), f"conftest.py: {node.name} is not a fixture"
+            hook = node.name.startswith("pytest_")  # a hook (pytest reads them only from here or a plugin)
+            fixture = any(d.startswith("pytest.fixture") for d in decorators)
+            assert hook or fixture, f"conftest.py: {node.name} is neither a fixture nor a hook"
+            if hook:
+                assert len(node.body) <= 3, f"conftest.py: {node.name} should call into helpers.py"
         elif isinstance(node, ast.ImportFrom) and node.level:
             assert node.module == "helpers", f"conftest.py imports .{node.module}"
         else:
