@@ -55,7 +55,7 @@ def bed_row(periodic=False):
     held = (kind == Kind.SEDIMENT).astype(np.int8)
     depth = np.full(N_STRIPS, N_WATER * DL)  # the water rows from the bed's surface to (N_SED + N_WATER) dl
     return dict(x=x, v=v, kind=kind, phase=phase, start=start, order=strip_order, pair=pair, top=top, held=held,
-                depth=depth,
+                depth=depth, load=np.full((N_STRIPS, 2), np.nan),
                 period=N_STRIPS * DL if periodic else 0.0)  # fmt: skip
 
 
@@ -67,7 +67,7 @@ def carry(row, theta, offset, law=1, rate=1e-3, sheet=0.0, threshold=0.0, slope=
     return bm.carry_bed_load(
         row["x"], row["v"], stress, row["held"], row["kind"], row["phase"], RHO, DL, 0.0, G, dt, row["period"],
         np.array([law, 0]), tab(rate), tab(sheet), tab(threshold), tab(slope), half_width, row["pair"],
-        np.asarray(theta, float), shear, row["top"], row["depth"], offset, row["start"], row["order"],
+        np.asarray(theta, float), shear, row["top"], row["depth"], offset, row["start"], row["order"], row["load"],
     )  # fmt: skip
 
 
@@ -81,6 +81,8 @@ def test_a_uniform_flux_on_a_periodic_bed_moves_nothing():
     offset = np.zeros((N_STRIPS, 2))
     lift, exchanges = carry(row, np.full(N_STRIPS, 0.3), offset)
     assert exchanges == 0 and lift == 0.0
+    np.testing.assert_allclose(row["load"][:, 0], 1e-3 * 0.3**1.5, rtol=1e-12)  # every face carries the law's flux
+    np.testing.assert_array_equal(row["load"][:, 1], 0.0)  # law 1 with sheet = 0: a sheet of no depth
     np.testing.assert_array_equal(row["x"], x0)
     np.testing.assert_array_equal(offset, 0.0)
 
@@ -152,6 +154,8 @@ def test_the_sheet_law_carries_the_coulomb_sheet_at_the_water_speed_by_the_clear
     h_s, h = rate * (0.3 - 0.043), N_WATER * DL  # the sheet's depth under the water's, above the bed's surface
     assert offset[3].sum() == pytest.approx(-dt * h_s * (1.0 - h_s / h) * 1.0 / DL)
     assert offset[4].sum() == pytest.approx(-offset[3].sum())
+    assert row["load"][3, 1] == pytest.approx(h_s)  # the sheet's depth, for the analysis
+    assert row["load"][3, 0] == pytest.approx(h_s * (1.0 - h_s / h))  # the face downstream of it carries q
     deep = np.zeros((N_STRIPS, 2))
     theta[3] = 1.5 * N_WATER * DL / rate  # a sheet deeper than the water: no clear water drives it, no load
     carry(bed_row(periodic=True), theta, deep, law=2, sheet=rate, dt=dt)

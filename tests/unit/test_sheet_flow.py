@@ -82,3 +82,31 @@ def test_the_laws_are_left_out_of_supercritical_flow():
     assert probe.theta == pytest.approx(0.5, rel=1e-5) and probe.froude == pytest.approx(1.33, abs=0.01)
     assert set(probe.skipped) == {"*_mpm", "*_wong_parker", "*_sumer"}
     assert "supercritical" in probe.skipped["*_mpm"]
+
+
+def test_the_sub_grid_bed_load_is_counted_in_the_flux_and_the_sheet():
+    """Under a bed load (model E7) the grains are held: the flux is the mean of the load's faces (times phi_s),
+    the sheet the mean depth of the strips that carry one, and the bed's Shields number E2's over the wet strips."""
+    case = load_case(CHANNEL, ["analysis.average_from=0.0", "materials.pvc_bed.erosion.bed_load=sheet"])
+    probe = SheetFlowTransportProbe(case)
+    s = build_scene(case)
+    s = from_arrays(s.x, s.kind, s.phase, np.zeros_like(s.x))  # every particle at rest
+    n_strips = 80  # 0.4 m / 5 mm
+    load = np.zeros((n_strips, 2))
+    load[:, 0] = 2e-4  # every face carries 2e-4 m^2/s of bed
+    load[::2, 1] = 0.005  # half the strips carry a sheet 5 mm deep
+    pair = np.zeros((n_strips, 2), np.int64)
+    pair[:10] = -1  # ten strips without water on their bed: left out of the bed's Shields number
+    theta = np.where(np.arange(n_strips) < 10, 9.0, 0.3)
+    fields = {"bed_load": load, "strip_theta": theta, "strip_pair": pair}
+    for t in (0.0, 0.5, 1.0):
+        probe.sample(t, s, fields=fields)
+    m = probe.metrics()
+    assert m["q_bed_load"] == pytest.approx(0.58 * 2e-4) and m["q_s"] == pytest.approx(m["q_bed_load"])
+    assert m["sheet_thickness_over_d"] == pytest.approx(0.005 / 0.0035)
+    assert m["shields_number_bed_shear"] == pytest.approx(0.3)
+    empty = {"bed_load": np.zeros((0, 2)), "strip_theta": np.zeros(0), "strip_pair": np.zeros((0, 2), np.int64)}
+    plain = SheetFlowTransportProbe(load_case(CHANNEL, ["analysis.average_from=0.0"]))
+    for t in (0.0, 1.0):
+        plain.sample(t, s, fields=empty)  # a run without erosion terms: nothing to add
+    assert plain.metrics()["q_s"] == 0.0 and plain.metrics()["shields_number_bed_shear"] == 0.0

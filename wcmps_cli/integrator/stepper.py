@@ -326,7 +326,7 @@ def bed_load_term(x, v, stress, kind, phase, dt, gx, gy, prm, wk):
         x, v, stress, wk.held, kind, phase, prm.eos.rho0, prm.lattice.dl, gx, gy, dt, prm.grid.period, er.bed_load_law,
         er.bed_load_rate, er.bed_load_sheet, er.bed_load_threshold, er.bed_load_slope,
         int(math.ceil(prm.lattice.re / prm.lattice.dl)), wk.strip_pair, wk.strip_theta, wk.strip_shear,
-        wk.strip_bed_top, wk.strip_depth, wk.bed_offset, wk.strip_start, wk.strip_order,
+        wk.strip_bed_top, wk.strip_depth, wk.bed_offset, wk.strip_start, wk.strip_order, wk.bed_load,
     )  # fmt: skip
     wk.energy[Energy.BED_LOAD] += lift
     if exchanges > 0:

@@ -260,7 +260,7 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
 @njit(cache=True)
 def carry_bed_load(
     x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, coulomb, threshold, slope_factor,
-    half_width, pair, theta, shear, top, depth, offset, strip_start, strip_order,
+    half_width, pair, theta, shear, top, depth, offset, strip_start, strip_order, load,
 ):  # fmt: skip
     """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
 
@@ -302,11 +302,14 @@ def carry_bed_load(
 
     law, rate, coulomb, threshold, slope_factor : (n_phases,); pair, theta, shear, top, depth : per strip from
     :func:`bed_shields_number`; strip_start, strip_order : the strips' particles (:func:`~wcmps_cli.physics.
-    rheology.bin_strips`).  Returns (the potential energy raised [J/m], the number of exchanges).
+    rheology.bin_strips`).  ``load`` (n_strips, 2), out: per strip, the flux through its face s + 1/2 [m^2/s of
+    bed] and the depth h_s of the sheet it carries [m] (0 where none), for the analysis.  Returns (the potential
+    energy raised [J/m], the number of exchanges).
     """
     ns = offset.shape[0]
     closed = period <= 0.0
     q_strip = np.zeros(ns)
+    load[:, :] = 0.0
     for s in range(ns):
         jb = pair[s, 1]
         if jb < 0:
@@ -317,6 +320,7 @@ def carry_bed_load(
         if law[k] == 0 or excess <= 0.0 or tau <= 0.0:
             continue
         sheet = coulomb[k] * excess  # the depth of the moving layer, h_s [m]
+        load[s, 1] = sheet
         clear = max(1.0 - sheet / depth[s], 0.0)  # the clear water's share of the depth, which drives the layer
         if law[k] == 2:
             jw = pair[s, 0]
@@ -347,6 +351,7 @@ def carry_bed_load(
         f = max(q[s], 0.0) + min(q[right], 0.0)
         slope = (top[right] - top[s]) / dl
         f -= 0.5 * (abs(q[s]) + abs(q[right])) * slope_factor[phase[jl]] * slope
+        load[s, 0] = f
         dz[s] -= dt * f / dl
         dz[right] += dt * f / dl
     lift = 0.0

@@ -9,15 +9,23 @@ bed carries the streamwise weight of the water above it, tau_b = rho g H S, so t
 Measured once the flow is steady (time averages over ``t >= average_from``, by default the last third of the
 run), from the particles:
 
-- the sediment flux per unit width q_s = sum_sediment phi_s dl^2 u_x / L [m^2/s] (grain volume: each sediment
-  particle stands for a dl x dl cell of the mixture at grain volume fraction phi_s; L the period), and its
-  dimensionless form Phi = q_s / sqrt((s - 1) g d^3) (Einstein's transport number);
+- the sediment flux per unit width q_s [m^2/s] (grain volume), and its dimensionless form
+  Phi = q_s / sqrt((s - 1) g d^3) (Einstein's transport number).  It is the sum of the grains' own motion,
+  sum_sediment phi_s dl^2 u_x / L (each sediment particle stands for a dl x dl cell of the mixture at grain
+  volume fraction phi_s; L the period), and, under a sub-grid bed load (model E7, ``erosion.bed_load``, which
+  holds every grain), of the load's flux phi_s sum_faces f dl / L (the mean over the faces between strips of
+  the flux the Exner balance moves, ``q_bed_load``); only one of the two is non-zero in a run;
+- the Shields number the bed feels, the mean over the strips with water on their bed of E2's wall-function
+  theta (``shields_number_bed_shear``): in steady uniform flow it equals H S / ((s - 1) d) only where the wall
+  function carries all of the water's weight, so its ratio to theta says how much of the drag the particles'
+  own stresses take on the bed;
 - Meyer-Peter & Mueller (1948): Phi = 8 (theta - 0.047)^1.5; Wong & Parker (2006), their re-analysis of the same
   data: Phi = 3.97 (theta - 0.0495)^1.5; the ratios of the simulated Phi to each (only above each law's
   threshold, where the law predicts transport);
 - the sheet (mobile layer) thickness delta_s: the height of the rows of the time-averaged profile that hold
   sediment (concentration above 5 % of the bed's, ``SEDIMENT_ROW``) and whose mean grain speed exceeds
-  ``mobile_fraction`` of the surface grains' (the fastest row holding any sediment), against Sumer et al. (1996)
+  ``mobile_fraction`` of the surface grains' (the fastest row holding any sediment), or, under a bed load, the
+  mean depth h_s of the sub-grid sheet over the strips that carry one, against Sumer et al. (1996)
   delta_s / d = 10 theta (their sheet-flow experiments span theta ~ 0.5-3; the comparison is made from
   theta = 0.5, ``SUMER_THETA_MIN``; below it only the thickness is given);
 - the water discharge q_w = sum_water dl^2 u_x / L [m^2/s], the depth-averaged velocity U = q_w / H, its Froude
@@ -30,7 +38,8 @@ theta = 0.5 (Fr 1.3) the bed's surface broke up and the water slowed by two thir
 equilibrium Froude number, from the bed's wall function (model E5, the log law over the depth:
 U = u* ln(11 H / k_s) / kappa, u* = sqrt(g H S)), must be below 1 for the laws to be compared (``FROUDE_MAX``).
 
-Series (``sheet_flow_transport_series.csv``): t [s], q_s, q_w [m^2/s]; profiles
+Series (``sheet_flow_transport_series.csv``): t [s], q_s, q_w, q_bed_load [m^2/s] (q_s includes q_bed_load),
+theta_bed [-] and h_sheet [m] (the sub-grid sheet's mean depth, 0 without a bed load); profiles
 (``sheet_flow_transport_profiles.csv`` and ``.png``): per row of height dl, the time-averaged water and grain
 velocities [m/s] and the grain volume concentration [-].
 
@@ -103,7 +112,8 @@ class SheetFlowTransportProbe(Probe):
 
     cfg: SheetFlowTransportAnalysis
     kind = "sheet_flow_transport"
-    columns = ("t", "q_s", "q_w")
+    columns = ("t", "q_s", "q_w", "q_bed_load", "theta_bed", "h_sheet")
+    fields = ("bed_load", "strip_theta", "strip_pair")  # E7's faces and sheets, E2's Shields numbers
 
     def __init__(self, case: Case):
         super().__init__(case)
@@ -152,13 +162,22 @@ class SheetFlowTransportProbe(Probe):
         t_end = self.case.numerics.end_time
         return self.cfg.average_from if self.cfg.average_from is not None else 2.0 * t_end / 3.0
 
-    def sample(self, t: float, s: ParticleState) -> None:
+    def sample(self, t: float, s: ParticleState, fields: dict | None = None) -> None:
         water = s.kind == Kind.FLUID
         sed = s.kind == Kind.SEDIMENT
         area = self.dl * self.dl
-        q_s = float(self.phi_s * area * s.v[sed, 0].sum() / self.L)
         q_w = float(area * s.v[water, 0].sum() / self.L)
-        self.rows.append((t, q_s, q_w))
+        q_b = theta_b = h_sheet = 0.0
+        if fields is not None and fields["strip_pair"].size:
+            wet = fields["strip_pair"][:, 1] >= 0  # strips with water on their bed
+            theta_b = float(fields["strip_theta"][wet].mean()) if wet.any() else 0.0
+            load = fields["bed_load"]
+            if load.size:
+                q_b = float(self.phi_s * load[:, 0].sum() * self.dl / self.L)
+                carried = load[:, 1] > 0.0
+                h_sheet = float(load[carried, 1].mean()) if carried.any() else 0.0
+        q_s = float(self.phi_s * area * s.v[sed, 0].sum() / self.L) + q_b
+        self.rows.append((t, q_s, q_w, q_b, theta_b, h_sheet))
         if t < self.average_from - 1e-12:
             return
         row = np.clip(((s.x[:, 1] - self.y0) / self.dl).astype(int), 0, self.sums.shape[1] - 1)
@@ -198,12 +217,15 @@ class SheetFlowTransportProbe(Probe):
         pr = self.profiles()
         u_s = np.nan_to_num(pr["u_grain"], nan=0.0)
         delta = sheet_thickness(pr["y"], u_s, pr["c"], self.phi_s, self.cfg.mobile_fraction, self.dl)
+        delta += float(window[:, 5].mean())  # the sub-grid sheet (E7), 0 without; then no grain row moves
         out = {
             "shields_number": self.theta,
             "slope": self.slope,
             "water_depth": self.depth,
             "q_s": q_s,
+            "q_bed_load": float(window[:, 3].mean()),
             "phi": phi,
+            "shields_number_bed_shear": float(window[:, 4].mean()),
             "q_w": q_w,
             "depth_averaged_velocity": q_w / self.depth,
             "froude_number": froude_number(q_w / self.depth, self.depth, self.slope, self.g),
@@ -259,6 +281,8 @@ class SheetFlowTransportProbe(Probe):
 
     def load_state_dict(self, d: dict) -> None:
         super().load_state_dict(d)
+        width = len(self.columns)  # a checkpoint from before the bed load's columns: they were 0
+        self.rows = [tuple(r) + (0.0,) * (width - len(r)) for r in self.rows]
         if "profile_sums" in d:
             self.sums = np.array(d["profile_sums"], float)
             self.n_avg = int(np.asarray(d["profile_samples"]).ravel()[0])
