@@ -292,8 +292,8 @@ def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
             v, x, kind, phase, mu, rho0, nbr, cnt, n, re, cubic, 0.0, n0, lam, 2, np.full(2, 1e-4), False, mean, held,
             skip, visc,
         )  # fmt: skip
-        pressure_acceleration_multiphase(
-            p, x, kind, phase, nbr, cnt, n, re, cubic, 0.0, n0, 2, rho0, int(PressureGradient.MIN), held, skip,
+        pressure_acceleration_multiphase(  # the plain form: the MIN form's shift leaves held grains out (below)
+            p, x, kind, phase, nbr, cnt, n, re, cubic, 0.0, n0, 2, rho0, int(PressureGradient.PLAIN), held, skip,
             NO_NORMAL, False, False, grad,
         )  # fmt: skip
         if not skip:
@@ -437,3 +437,22 @@ def test_bed_surface_normals_follow_the_bed_and_not_its_particles(slope):
     assert np.sqrt(np.mean((tilt - np.mean(tilt)) ** 2)) < 2.5  # the particle jitter of dl/4: kernel normals 12 deg
     assert np.all(normal[kind == Kind.FLUID, 1] == 0.5)  # water rows left alone
     assert np.all(normal[(kind == Kind.SEDIMENT) & (depth >= 0.031), 1] == 0.5)  # deep grains too
+
+
+def test_the_stable_gradients_minimum_leaves_the_held_grains_out():
+    """Koshizuka's p_hat_i, the minimum pressure in the kernel, is taken over the neighbours that move: a held
+    grain's frozen pressure (0 deep in a bed under water) made the whole pressure of the water row above the bed
+    a repulsion, which pushed the water along the bed (docs/numerics.md, "A push on the water next to a held bed")."""
+    from wcmps_cli.physics.pressure import kernel_min_pressure
+
+    x, kind, phase, v, p, held, re, cubic, n0, lam, nbr, cnt = grains_under_water(5)
+    i = int(np.argmin(np.where(kind == Kind.FLUID, x[:, 1], np.inf)))  # the lowest water particle
+    p = p.copy()
+    p[i] = 900.0
+    close = [j for j in nbr[i, : cnt[i]] if np.sum((x[j] - x[i]) ** 2) < re * re]
+    grains = [j for j in close if held[j]]
+    assert grains and any(not held[j] for j in close)
+    p[grains] = 0.0  # the held grains in its kernel: a frozen pressure of 0
+    moving = min([p[i]] + [p[j] for j in close if not held[j]])
+    assert kernel_min_pressure(p, x, nbr, cnt, i, re * re, 0.0, held, True) == moving > 0.0
+    assert kernel_min_pressure(p, x, nbr, cnt, i, re * re, 0.0, held, False) == 0.0  # without a held bed: all

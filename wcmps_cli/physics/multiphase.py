@@ -266,7 +266,7 @@ def pressure_acceleration_multiphase(
             continue
         # the p_min shift factors out of the sum, (p_i - p_hat)/rho_i sum_j e_j with e_j = r_ij W_ij / |r_ij|^2
         pi = p[i]
-        phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period) if use_min else pi
+        phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period, held, skip_held) if use_min else pi
         rho_i = rho0[phase[i]]
         own = 1.0 / rho_i  # 2 / (rho_i + rho_j) of a boundary neighbour, or of one of i's phase
         # a row with no other phase in its kernel has a zero normal: it takes the loop without the projection

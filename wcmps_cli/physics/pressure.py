@@ -2,16 +2,25 @@
 
 from __future__ import annotations
 
+import numpy as np
 from numba import njit, prange
 
 from ..codes import PressureGradient
 from ..neighbours.periodic import pair_dx
 from ..operators.weights import PAIR_MATH, weight_r2
 
+NOTHING_HELD = np.zeros(0, np.int8)  # ``held`` of a kernel that has no held bed grains (with skip_held False)
+
 
 @njit(cache=True, inline="always")
-def kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period):
+def kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period, held, skip_held):
     """p_hat_i = min(p_i, p_j for |r_ij|^2 < re2 [m^2]) [Pa]: the shift of Koshizuka's stable gradient (MIN form).
+
+    With ``skip_held`` the held bed grains (model E4, ``held[j] != 0``) are left out of the minimum.  Their
+    motion is not integrated and their pressure is their frozen lattice's (0 from the third row down under
+    water), so taking it made the whole pressure of the water's lowest row a repulsion (p_i - 0) sum_j e_j,
+    whose stencil is skewed by the bed shear's drag on that row: a net push along the flow of 0.6-0.95 of the
+    drag it was set against (docs/numerics.md, "A push on the water next to a held bed").
 
     A loop of its own, so that the gradient's sums vectorise: a min reduction would not (it needs no-NaN math),
     and it is written as one select because min() branches on NaN.
@@ -22,7 +31,8 @@ def kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period):
         dx = pair_dx(x[j, 0], x[i, 0], period)
         dy = x[j, 1] - x[i, 1]
         pj = p[j]
-        phat = pj if (pj < phat) & (dx * dx + dy * dy < re2) else phat  # one select (min() has NaN branches)
+        live = not (skip_held and held[j] != 0)
+        phat = pj if (pj < phat) & (dx * dx + dy * dy < re2) & live else phat  # one select (min() has NaN branches)
     return phat
 
 
@@ -64,7 +74,8 @@ def pressure_acceleration(p, x, phase, nbr, nbr_count, n_mat, re, kernel, period
     c = dim / n0
     re2 = re * re
     for i in prange(n_mat):
-        phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period) if form == PressureGradient.MIN else p[i]
+        use_min = form == PressureGradient.MIN
+        phat = kernel_min_pressure(p, x, nbr, nbr_count, i, re2, period, NOTHING_HELD, False) if use_min else p[i]
         gx = 0.0
         gy = 0.0
         ex = 0.0  # with ``correct``: sum_j e_j and the kernel's second moment
