@@ -46,13 +46,19 @@ def test_a_stated_value_is_used_where_the_scene_agrees_and_the_scenes_where_it_d
     assert SceneValue("x", 0.2, None, 0.01).value == 0.2  # not stated: the scene's
 
 
+# the references a shipped case leaves out by design: a heap under water is measured for rest only (its slope and
+# stress references are for one dry material)
+SHIPPED_SKIPS = {"granular_heap_under_water": {"slope_minus_friction_deg", "*_l2_rel"}}
+
+
 def test_the_shipped_cases_are_the_scenes_their_references_describe():
-    """Nothing skipped and no contradiction on any shipped case (their metrics are as before)."""
+    """Nothing skipped but what SHIPPED_SKIPS names, and no contradiction, on any shipped case."""
     for path in sorted(CASES.glob("*.yaml")):
         case = load_case(path)
         probe = make_probe(case)
         if probe is not None:
-            assert probe.skipped == {} and analysis_conflicts(case) == [], path.name
+            assert set(probe.skipped) == SHIPPED_SKIPS.get(path.stem, set()), path.name
+            assert analysis_conflicts(case) == [], path.name
 
 
 def test_scene_forms():

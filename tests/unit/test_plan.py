@@ -45,11 +45,17 @@ SHIPPED = {
     "erosional_dambreak_spinewine2007": (True, ViscousTerm.DIRECT, True, D, True, True),
     "poiseuille_periodic": (False, ViscousTerm.UNIFORM, False, N, False, False),
     "sheet_flow_channel": (False, ViscousTerm.DIRECT, True, D, True, True),
+    "granular_heap_under_water": (False, ViscousTerm.DIRECT, True, D, True, True),
 }
 # pore pressure of the submerged grains: the hydrostatic material column unless the case names another
-WATER_ABOVE = {"erosional_dambreak_spinewine2007", "erosional_dambreak_fraccarollo2002", "sheet_flow_channel"}
+WATER_ABOVE = {
+    "erosional_dambreak_spinewine2007",
+    "erosional_dambreak_fraccarollo2002",
+    "sheet_flow_channel",
+    "granular_heap_under_water",
+}
 # a rigid bed eroded at its surface, with the log-law bed shear (model E1-E5)
-ERODING = {"erosional_dambreak_spinewine2007", "erosional_dambreak_fraccarollo2002", "sheet_flow_channel"}
+ERODING = WATER_ABOVE
 # no slip on the wall faces (Morris et al. 1997, the default) rather than on the wall rows: the cases that keep
 # the default or name it
 FACE_NOSLIP = {

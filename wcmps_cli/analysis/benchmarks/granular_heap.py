@@ -8,7 +8,9 @@ repose of glass beads is close to their internal friction angle, e.g. 22-23 deg 
 Lajeunesse et al. 2005 beads).
 
 Series (``granular_heap_series.csv``): t [s], the median and largest displacement of the
-material since ``settle_time`` [m] (0 before it), the largest speed [m/s], and the surface
+grains since ``settle_time`` [m] (0 before it; the grains are the sediment particles, or every material
+particle where none is sediment, so that a heap under water is measured without its water), their largest
+speed [m/s], and the surface
 slope [deg].  Metrics: ``displacement_median_over_dl`` and ``displacement_max_over_dl`` at
 the end (from ``settle_time``; the issue's bound for a heap at rest: 0.25 and 1),
 the same from t = 0 (``..._from_start``, elastic settling included), ``slope_deg_initial`` and
@@ -30,6 +32,7 @@ import math
 
 import numpy as np
 
+from ...codes import Kind
 from ...config.analysis import GranularHeapAnalysis
 from ...config.models import Case
 from ...params import material_height
@@ -112,8 +115,14 @@ class GranularHeapProbe(Probe):
             )
         }
 
+    @staticmethod
+    def _grains(s: ParticleState) -> np.ndarray:
+        """The heap's particles: the sediment ones (a heap under water: not the water), else every material one."""
+        grains = s.kind == Kind.SEDIMENT
+        return grains if grains.any() else s.kind < N_MATERIAL_KINDS
+
     def _material(self, s: ParticleState) -> np.ndarray:
-        m = s.kind < N_MATERIAL_KINDS
+        m = self._grains(s)
         order = np.argsort(s.pid[m])
         return s.x[m][order]
 
@@ -132,7 +141,7 @@ class GranularHeapProbe(Probe):
             med = big = 0.0
         d0 = np.hypot(*(x - self.x_start).T) if len(self.x_start) == len(x) else np.array([np.nan])
         self.final_from_start = (float(np.median(d0)), float(d0.max()))
-        speed = float(np.sqrt((s.v[s.kind < N_MATERIAL_KINDS] ** 2).sum(axis=1)).max())
+        speed = float(np.sqrt((s.v[self._grains(s)] ** 2).sum(axis=1)).max())
         self.rows.append((t, med, big, speed, surface_slope_deg(x, self.dl, tuple(self.cfg.slope_band))))
 
     def stress_state(self, s: ParticleState, p_eff: np.ndarray) -> dict[str, float]:
