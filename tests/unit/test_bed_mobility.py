@@ -290,7 +290,7 @@ def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
         visc, grad = np.full((n, 2), np.nan), np.full((n, 2), np.nan)
         viscous_acceleration_variable(
             v, x, kind, phase, mu, rho0, nbr, cnt, n, re, cubic, 0.0, n0, lam, 2, np.full(2, 1e-4), False, mean, held,
-            skip, visc,
+            skip, False, visc,
         )  # fmt: skip
         pressure_acceleration_multiphase(  # the plain form: the MIN form's shift leaves held grains out (below)
             p, x, kind, phase, nbr, cnt, n, re, cubic, 0.0, n0, 2, rho0, int(PressureGradient.PLAIN), held, skip,
@@ -303,6 +303,50 @@ def test_pair_loops_skip_held_rows_and_leave_the_others_bit_identical():
     np.testing.assert_array_equal(grad[free], full_grad[free])
     assert np.all(visc[~free] == 0.0) and np.all(grad[~free] == 0.0)
     assert np.abs(full_visc[~free]).max() > 0.0  # the skipped rows had work to skip
+
+
+def test_under_the_wall_function_the_water_rows_leave_the_held_grains_out_of_the_viscous_sum():
+    """With ``bed_wall`` (E5 on) a water row's viscous sum is the one in which the held grains pass no shear, the
+    sediment rows are unchanged, and a water row with no held neighbour is unchanged to round-off."""
+    from wcmps_cli.codes import ViscosityMean
+    from wcmps_cli.physics.elasticity import viscous_and_elastic_acceleration
+    from wcmps_cli.physics.rheology import mean_coefficients, viscous_acceleration_variable
+
+    x, kind, phase, v, _, held, re, cubic, n0, lam, nbr, cnt = grains_under_water(6)
+    n = len(x)
+    v[held == 1] = 0.0  # a held grain stands still
+    mu = np.where(phase == 0, 2.0, 1e-3)
+    rho0, mean, nu_art = np.array([1313.2, 1000.0]), mean_coefficients(ViscosityMean.HARMONIC), np.full(2, 1e-4)
+
+    def variable(mu_, bed_wall):
+        out = np.zeros((n, 2))
+        viscous_acceleration_variable(
+            v, x, kind, phase, mu_, rho0, nbr, cnt, n, re, cubic, 0.0, n0, lam, 2, nu_art, False, mean, held, True,
+            bed_wall, out,
+        )  # fmt: skip
+        return out
+
+    def fused(bed_wall):  # the same sum in the elastic pass, with no elastic phase
+        out = np.zeros((n, 2))
+        viscous_and_elastic_acceleration(
+            v, np.zeros((n, 3)), x, kind, phase, mu, np.zeros(2), rho0, nbr, cnt, n, re, cubic, 0.0, n0, lam, 2,
+            nu_art, False, mean, np.zeros((n, 3)), held, True, bed_wall, out,
+        )  # fmt: skip
+        return out
+
+    coupled, walled = variable(mu, False), variable(mu, True)
+    water = kind == Kind.FLUID
+    held_neighbour = np.array([any(held[nbr[i, k]] for k in range(cnt[i])) for i in range(n)])
+    # the harmonic mean with mu_j = 0 is a pair that passes no shear: the cut, computed another way
+    cut = variable(np.where(held == 1, 0.0, mu), False)
+    np.testing.assert_allclose(walled[water], cut[water], rtol=1e-12, atol=1e-12 * np.abs(cut).max())
+    np.testing.assert_array_equal(walled[~water], coupled[~water])
+    far = water & ~held_neighbour  # the same sum, by another copy of the loop (fastmath may reorder it)
+    np.testing.assert_allclose(walled[far], coupled[far], rtol=1e-13, atol=1e-13 * np.abs(coupled).max())
+    touched = water & held_neighbour
+    assert touched.sum() >= 12 and np.abs(walled[touched] - coupled[touched]).min() > 0.0
+    np.testing.assert_allclose(fused(True), walled, rtol=1e-9, atol=1e-9 * np.abs(walled).max())
+    np.testing.assert_allclose(fused(False), coupled, rtol=1e-9, atol=1e-9 * np.abs(coupled).max())
 
 
 def test_still_rows_need_the_particle_and_every_neighbour_at_rest_for_two_steps():

@@ -336,7 +336,7 @@ def test_the_fused_viscous_and_elastic_pass_matches_the_separate_kernels(free_sl
     a1 = np.zeros((n, 2))
     viscous_acceleration_variable(
         v, x, kind, phase, mu, rho0, nbr, cnt, n_mat, RE, CUBIC, 0.0, N0, lam, 2, np.full(2, 1e-4), free_slip, mean,
-        NO_HELD, False, a1,
+        NO_HELD, False, False, a1,
     )  # fmt: skip
     el.add_elastic_stress_acceleration(
         stress, x, kind, phase, g, rho0, nbr, cnt, n_mat, RE, CUBIC, 0.0, N0, 2, corr, a1
@@ -344,6 +344,6 @@ def test_the_fused_viscous_and_elastic_pass_matches_the_separate_kernels(free_sl
     a2 = np.zeros((n, 2))
     el.viscous_and_elastic_acceleration(
         v, stress, x, kind, phase, mu, g, rho0, nbr, cnt, n_mat, RE, CUBIC, 0.0, N0, lam, 2, np.full(2, 1e-4),
-        free_slip, mean, corr, NO_HELD, False, a2,
+        free_slip, mean, corr, NO_HELD, False, False, a2,
     )  # fmt: skip
     np.testing.assert_allclose(a2[:n_mat], a1[:n_mat], rtol=1e-9, atol=1e-9 * np.abs(a1).max())

@@ -240,8 +240,9 @@ def test_implicit_viscous_system_is_the_explicit_operator_across_phases(theta):
     mean = mean_coefficients(ViscosityMean.HARMONIC)
     expl = np.zeros((n, 2))
     viscous_acceleration_variable(
-        v, x, kind, phase, mu, rho0, nbr, cnt, n, re, CUBIC, 0.0, n0, lam, 2, nu_art, False, mean, NO_HELD, False, expl
-    )
+        v, x, kind, phase, mu, rho0, nbr, cnt, n, re, CUBIC, 0.0, n0, lam, 2, nu_art, False, mean, NO_HELD, False,
+        False, expl,
+    )  # fmt: skip
     coef, diag, rhs, av = np.zeros(nbr.shape), np.zeros(n), np.zeros((n, 2)), np.zeros((n, 2))
     assemble_viscous_system(
         v, x, kind, phase, mu, rho0, nbr, cnt, n, re, CUBIC, 0.0, n0, lam, 2, nu_art, False, mean, dt, theta, 0.0, 0.0,

@@ -233,7 +233,13 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
             )
         )
     if plan.bed_shear:
-        steps.append(("bed shear", "log-law tau_b between each strip's lowest water particle and surface grain (E5)"))
+        steps.append(
+            (
+                "bed shear",
+                "log-law tau_b between each strip's lowest water particle and surface grain, the water's whole shear "
+                "on the held bed (E5)",
+            )
+        )
     if plan.interphase_drag:
         steps.append(
             (

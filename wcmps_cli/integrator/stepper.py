@@ -508,12 +508,12 @@ def viscous_term(plan, v, x, stress, kind, phase, n_mat, n_press, dt, gx, gy, pr
         viscous_and_elastic_acceleration(
             v, stress, x, kind, phase, wk.mu_eff, rh.shear_modulus, rho0, wk.nbr, wk.nbr_count, n_mat, lat.re,
             lat.kernel, prm.grid.period, lat.n0, lat.lam, lat.dim, visc.nu_art, free_slip, visc.mean, wk.corr, wk.held,
-            plan.erosion, wk.acc,
+            plan.erosion, plan.bed_shear, wk.acc,
         )  # fmt: skip
     elif plan.viscous == ViscousTerm.DIRECT:
         viscous_acceleration_variable(
             v, x, kind, phase, wk.mu_eff, rho0, wk.nbr, wk.nbr_count, n_mat, lat.re, lat.kernel, prm.grid.period,
-            lat.n0, lat.lam, lat.dim, visc.nu_art, free_slip, visc.mean, wk.held, plan.erosion, wk.acc,
+            lat.n0, lat.lam, lat.dim, visc.nu_art, free_slip, visc.mean, wk.held, plan.erosion, plan.bed_shear, wk.acc,
         )  # fmt: skip
     elif plan.viscous == ViscousTerm.INDIRECT:
         viscous_stress(wk.strain, wk.mu_eff, n_press, wk.tau)

@@ -342,14 +342,15 @@ def add_elastic_stress_acceleration(
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def viscous_and_elastic_acceleration(
     v, stress, x, kind, phase, mu, shear_modulus, rho0, nbr, nbr_count, n_mat, re, kernel, period, n0, lam, dim, nu_art,
-    free_slip, mean, corr, held, skip_held, acc,
+    free_slip, mean, corr, held, skip_held, bed_wall, acc,
 ):  # fmt: skip
     """The direct viscous term (model Eq. 21) and the divergence of the elastic stress (S1c), in one pass.
 
     acc_i = :func:`~wcmps_cli.physics.rheology.viscous_acceleration_variable` +
     :func:`add_elastic_stress_acceleration` (they walk the same rows; a test checks the match);
     the elastic part only for elastic material particles.  acc : (n, 2) out for i < n_mat.  With ``skip_held``
-    the held bed rows (model E4) get 0: the step overwrites them.
+    the held bed rows (model E4) get 0: the step overwrites them; with ``bed_wall`` the water rows leave the held
+    grains out of the viscous sum (the wall function E5 is the bed's shear on them).
     """
     cv = 2.0 * dim / (lam * n0)
     cg = dim / n0
@@ -369,12 +370,17 @@ def viscous_and_elastic_acceleration(
         if elastic_i:
             ax, ay, gxx, gxy, hxx, hxy, kyx, kyy = viscous_pair_sums(
                 v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, period, nu_art, k_wall,
-                rho_i, a, b, cc, sm, True,
+                rho_i, a, b, cc, sm, True, held, False,
+            )  # fmt: skip
+        elif bed_wall and kind[i] == Kind.FLUID:
+            ax, ay, gxx, gxy, hxx, hxy, kyx, kyy = viscous_pair_sums(
+                v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, period, nu_art, k_wall,
+                rho_i, a, b, cc, sm, False, held, True,
             )  # fmt: skip
         else:
             ax, ay, gxx, gxy, hxx, hxy, kyx, kyy = viscous_pair_sums(
                 v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, period, nu_art, k_wall,
-                rho_i, a, b, cc, sm, False,
+                rho_i, a, b, cc, sm, False, held, False,
             )  # fmt: skip
         fx = 0.0
         fy = 0.0

@@ -200,16 +200,18 @@ def neighbour_stress(stress, kind, phase, shear_modulus, j):
 @njit(cache=True, inline="always")
 def viscous_pair_sums(
     v, stress, x, kind, phase, mu, shear_modulus, nbr, nbr_count, i, re, kernel, period, nu_art, k_wall, rho_i, a, b,
-    cc, sm, elastic,
+    cc, sm, elastic, held, bed_wall,
 ):  # fmt: skip
     """The pair sums of the direct viscous term (model Eq. 21) over the row of i: sum_j nu_ij (u_j - u_i) W_ij
     [m^2/s^2] and, with ``elastic``, the raw gradients of the elastic stress s_xx, s_xy, s_yy (model S1c) [Pa/m^2]:
     8 values (the last 6 are 0 without ``elastic``).  nu_art : (n_phases,) the Laplacian artificial viscosity of
-    each phase [m^2/s].
+    each phase [m^2/s].  With ``bed_wall`` the held bed grains (held[j] = 1, model E4) are left out of the viscous
+    sum (not of the elastic one): for a water row under the bed-shear wall function (E5), whose log law is the
+    bed's whole shear on the water.
 
     Branch-free, so that the loop vectorises: every choice is a select, a gate neighbour has W = 0, the pair
-    viscosity's division is done for every pair, and ``elastic`` is a literal at each call.  k_wall: mu_j of a
-    boundary neighbour [Pa s].
+    viscosity's division is done for every pair, and ``elastic`` and ``bed_wall`` are literals at each call (held
+    is read only with ``bed_wall``).  k_wall: mu_j of a boundary neighbour [Pa s].
     """
     mi = mu[i]
     ph_i = phase[i]
@@ -238,6 +240,8 @@ def viscous_pair_sums(
         ph_j = phase[j]
         k_mat = material_pair_viscosity(mi, mu[j], ph_j == ph_i, rho_i, nu_i, a, b, cc, sm)
         nij = (k_mat if material else k_wall) * inv_rho
+        if bed_wall:
+            nij = 0.0 if held[j] != 0 else nij
         ax += (v[j, 0] - v[i, 0]) * nij * w
         ay += (v[j, 1] - v[i, 1]) * nij * w
         if elastic:
@@ -493,7 +497,7 @@ def max_kinematic_viscosity(mu, phase, rho0, n_mat, held, skip_held):
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def viscous_acceleration_variable(
     v, x, kind, phase, mu, rho0, nbr, nbr_count, n_mat, re, kernel, period, n0, lam, dim, nu_art, free_slip, mean, held,
-    skip_held, out
+    skip_held, bed_wall, out
 ):  # fmt: skip
     """Direct shear-stress divergence with per-particle viscosity (model Eq. 21) [m/s^2].
 
@@ -509,7 +513,10 @@ def viscous_acceleration_variable(
     exchange is the rheology's mu_ij alone (in a one-phase scene: every material pair).
 
     mu : (n,) effective viscosity [Pa s]; rho0 : (n_phases,) [kg/m^3]; out : (n, 2) for i < n_mat.  With
-    ``skip_held`` the held bed rows (model E4) get 0: the step overwrites them.
+    ``skip_held`` the held bed rows (model E4) get 0: the step overwrites them.  With ``bed_wall`` (the bed-shear
+    wall function, E5, is on) the water rows leave the held grains out: the wall function is the bed's shear on
+    the water, and the resolved viscous flux into a held bed would count it a second time (docs/numerics.md,
+    "The wall function is the bed's whole shear").
     """
     c = 2.0 * dim / (lam * n0)
     a = mean[0]
@@ -522,29 +529,17 @@ def viscous_acceleration_variable(
             continue
         rho_i = rho0[phase[i]]
         k_wall = 0.0 if free_slip else mu[i]  # a boundary neighbour counts with mu_j = mu_i (no-slip) or not at all
-        ax, ay, _, _, _, _, _, _ = viscous_pair_sums(
-            v,
-            v,
-            x,
-            kind,
-            phase,
-            mu,
-            rho0,
-            nbr,
-            nbr_count,
-            i,
-            re,
-            kernel,
-            period,
-            nu_art,
-            k_wall,
-            rho_i,
-            a,
-            b,
-            cc,
-            s,
-            False,
-        )  # v and rho0 stand in for the stress and the shear moduli, which a non-elastic sum never reads
+        # v and rho0 stand in for the stress and the shear moduli, which a non-elastic sum never reads
+        if bed_wall and kind[i] == Kind.FLUID:
+            ax, ay, _, _, _, _, _, _ = viscous_pair_sums(
+                v, v, x, kind, phase, mu, rho0, nbr, nbr_count, i, re, kernel, period, nu_art, k_wall, rho_i, a, b,
+                cc, s, False, held, True,
+            )  # fmt: skip
+        else:
+            ax, ay, _, _, _, _, _, _ = viscous_pair_sums(
+                v, v, x, kind, phase, mu, rho0, nbr, nbr_count, i, re, kernel, period, nu_art, k_wall, rho_i, a, b,
+                cc, s, False, held, False,
+            )  # fmt: skip
         out[i, 0] = c * ax
         out[i, 1] = c * ay
 
