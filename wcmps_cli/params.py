@@ -20,7 +20,13 @@ from .codes import Kernel, Kind, Law, ViscosityMean, from_name
 from .config.models import Case, HerschelBulkley, MuI, Newtonian
 from .geometry.scene import boundary_layers, read_particle_set
 from .operators.weights import divergence_constant, lattice_constants
-from .physics.bed_mobility import BED_LOAD_LAWS, SHEET_FLOW, dimensionless_grain_size, van_rijn_critical_shields
+from .physics.bed_mobility import (
+    BED_LOAD_LAWS,
+    SHEAR_VELOCITY_LAWS,
+    SHEET_FLOW,
+    dimensionless_grain_size,
+    van_rijn_critical_shields,
+)
 from .physics.elasticity import numerical_shear_modulus
 from .physics.interphase_drag import di_felice_drag
 from .physics.rheology import material_viscosity, mean_coefficients
@@ -125,7 +131,7 @@ class Erosion(NamedTuple):
     grain_d: np.ndarray  # (n_phases,) grain diameter d [m]
     submerged_weight: np.ndarray  # (n_phases,) (rho_g - rho_w) g d [Pa] (the Shields number's denominator)
     roughness: np.ndarray  # (n_phases,) k_s [m]
-    depth_law: np.ndarray  # (n_phases,) int64: 1 for the log law over the water depth (shear_velocity = depth_averaged)
+    depth_law: np.ndarray  # (n_phases,) int64: SHEAR_VELOCITY_LAWS[shear_velocity] (E2)
     theta_c: np.ndarray  # (n_phases,) critical Shields number [-]
     mobile_depth: np.ndarray  # (n_phases,) set mobile layer thickness [m]; 0 where sheet_coefficient theta d sets it
     sheet_coefficient: np.ndarray  # (n_phases,) delta / (theta d): 10 (sheet_flow), 1 / (phi_s tan phi) (coulomb), 0
@@ -559,7 +565,7 @@ def _erosion_tables(mats, g: float) -> Erosion:
                 d,
                 (rho_g - rho_w) * g * d,
                 e.nikuradse_roughness,
-                1 if e.shear_velocity == "depth_averaged" else 0,
+                SHEAR_VELOCITY_LAWS[e.shear_velocity],
                 theta_c if law == 0 else math.inf,  # with a bed load (E7) no grain is freed by E3
                 0.0 if isinstance(e.mobile_depth, str) else float(e.mobile_depth),
                 sheet_coefficient(m),

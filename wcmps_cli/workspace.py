@@ -69,6 +69,7 @@ class Workspace(NamedTuple):
     strip_pair: np.ndarray  # (n_strips, 2) int64 (lowest water particle, surface grain) or -1 (E2)
     strip_shear: np.ndarray  # (n_strips, 2) bed shear stress tau_b along u_w - u_b [Pa] (E5)
     strip_depth: np.ndarray  # (n_strips,) water depth above the bed surface [m] (E2; E7's clear-water share)
+    strip_speed: np.ndarray  # (n_strips,) the water's speed over the bed surface that E2 took [m/s] (E7's sheet)
     bed_offset: np.ndarray  # (n_strips, 2) each column's move up since its lattice, change not yet moved [m] (E7)
     bed_load: np.ndarray  # (n_strips, 2) this step's flux through face s + 1/2 [m^2/s of bed], sheet depth h_s [m] (E7)
     # implicit viscous step (plan: IMPLICIT): (n_material, cap) / (n,) / (n, 2), else empty
@@ -170,6 +171,7 @@ def allocate(
         strip_pair=np.zeros((prm.grid.n_strips if plan.erosion else 0, 2), np.int64),
         strip_shear=np.zeros((prm.grid.n_strips if plan.erosion else 0, 2)),
         strip_depth=np.zeros(prm.grid.n_strips if plan.erosion else 0),
+        strip_speed=np.zeros(prm.grid.n_strips if plan.erosion else 0),
         bed_offset=np.zeros((prm.grid.n_strips if plan.bed_load else 0, 2)) if bed_offset is None else bed_offset,
         bed_load=np.zeros((prm.grid.n_strips if plan.bed_load else 0, 2)),
         cg_coef=np.zeros((state.n_material if ni else 0, cap)),

@@ -54,8 +54,9 @@ def bed_row(periodic=False):
         top[s] = x[pair[s, 1], 1] + 0.5 * DL
     held = (kind == Kind.SEDIMENT).astype(np.int8)
     depth = np.full(N_STRIPS, N_WATER * DL)  # the water rows from the bed's surface to (N_SED + N_WATER) dl
+    speed = np.hypot(v[pair[:, 0], 0] - v[pair[:, 1], 0], v[pair[:, 0], 1] - v[pair[:, 1], 1])  # E2's |u_w - u_b|
     return dict(x=x, v=v, kind=kind, phase=phase, start=start, order=strip_order, pair=pair, top=top, held=held,
-                depth=depth, load=np.full((N_STRIPS, 2), np.nan),
+                depth=depth, speed=speed, load=np.full((N_STRIPS, 2), np.nan),
                 period=N_STRIPS * DL if periodic else 0.0)  # fmt: skip
 
 
@@ -67,7 +68,8 @@ def carry(row, theta, offset, law=1, rate=1e-3, sheet=0.0, threshold=0.0, slope=
     return bm.carry_bed_load(
         row["x"], row["v"], stress, row["held"], row["kind"], row["phase"], RHO, DL, 0.0, G, dt, row["period"],
         np.array([law, 0]), tab(rate), tab(sheet), tab(threshold), tab(slope), half_width, row["pair"],
-        np.asarray(theta, float), shear, row["top"], row["depth"], offset, row["start"], row["order"], row["load"],
+        np.asarray(theta, float), shear, row["top"], row["depth"], row["speed"], offset, row["start"], row["order"],
+        row["load"],
     )  # fmt: skip
 
 

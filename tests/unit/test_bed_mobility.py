@@ -56,12 +56,13 @@ ERODE = np.array([1, 0])  # phase 0 (the sediment of column()) erodes, phase 1 (
 def shields(x, v, kind, phase, ks=0.0105, depth_law=0, dl=DL):
     start, order = np.zeros(2, np.int32), np.zeros(len(x), np.int32)
     bin_strips(x, len(x), 0.0, dl, start, order)
-    top, theta, pair, shear, depth = np.zeros(1), np.zeros(1), np.zeros((1, 2), np.int64), np.zeros((1, 2)), np.zeros(1)
+    top, theta, pair, shear = np.zeros(1), np.zeros(1), np.zeros((1, 2), np.int64), np.zeros((1, 2))
+    depth, speed = np.zeros(1), np.zeros(1)
     bm.bed_shields_number(
         x, v, kind, phase, dl, ERODE, np.array([W, 1.0]), np.array([ks, 1.0]), np.array([depth_law, 0]), RHO_W,
-        start, order, top, theta, pair, shear, depth,
+        start, order, top, theta, pair, shear, depth, speed,
     )  # fmt: skip
-    shields.pair, shields.shear, shields.depth = pair[0], shear[0], depth[0]
+    shields.pair, shields.shear, shields.depth, shields.speed = pair[0], shear[0], depth[0], speed[0]
     return top[0], theta[0]
 
 
@@ -92,6 +93,28 @@ def test_depth_averaged_log_law_takes_the_water_depth_and_not_the_spacing():
         # the first-particle law's height z = dl/2 falls with dl, and its Shields number rises
         first = shields(x, v, kind, phase, dl=dl)[1]
         assert first == pytest.approx(RHO_W * (bm.KARMAN * 0.8 / max(math.log(15 * dl / 0.0105), 1)) ** 2 / W)
+
+
+def test_the_depth_mean_law_takes_the_strips_mean_water_velocity():
+    """shear_velocity: depth_mean is Keulegan's law with his U, the depth-mean velocity: over a sheared column
+    (u rising linearly from the bed) it is the column's mean, not the lowest particle's speed, that sets u*."""
+    dl, depth = DL, 0.04
+    n = round(depth / dl)
+    heights = (np.arange(n) + 0.5) * dl
+    x, v, kind, phase = column(5, heights, 0.0, dl=dl)
+    water = kind == Kind.FLUID
+    v[water, 0] = 0.5 + 10.0 * heights  # 0.55 m/s at the lowest particle, 0.7 m/s on the mean (dl = 1 cm)
+    v[4, 0] = 0.05  # the surface grain creeps: the law takes the relative speed
+    mean_du = v[water, 0].mean() - 0.05
+    theta = shields(x, v, kind, phase, depth_law=bm.SHEAR_VELOCITY_LAWS["depth_mean"], dl=dl)[1]
+    u_star = bm.KARMAN * mean_du / math.log(11 * depth / 0.0105)
+    assert theta == pytest.approx(RHO_W * u_star**2 / W, rel=1e-12)
+    assert shields.speed == pytest.approx(mean_du, rel=1e-12) and list(shields.pair) == [5, 4]
+    # the plug form takes the lowest particle's speed: 0.63 of the shear here
+    low_du = v[water, 0].min() - 0.05
+    plug = shields(x, v, kind, phase, depth_law=bm.SHEAR_VELOCITY_LAWS["depth_averaged"], dl=dl)[1]
+    assert plug == pytest.approx(theta * (low_du / mean_du) ** 2, rel=1e-12) and plug < 0.7 * theta
+    assert shields.speed == pytest.approx(low_du, rel=1e-12)
 
 
 def test_no_shear_without_water_on_the_bed_or_under_a_splash():

@@ -151,12 +151,14 @@ class Erosion(Strict):
     roughness: float | Literal["auto"] = Field(
         "auto", description="Nikuradse roughness k_s of the log law [m]; auto = 3 d (k_s ~ 3 d90, van Rijn 1984)"
     )
-    shear_velocity: Literal["depth_averaged", "first_particle"] = Field(
-        "depth_averaged",
-        description="how the log law turns the water's speed du over the bed into u*: depth_averaged = "
-        "u* = kappa du / ln(11 h / k_s) with h the water depth above the bed (Keulegan 1938; the resolved water "
-        "moves as a plug, so du is its depth-averaged speed); first_particle = u* = kappa du / ln(30 z / k_s) at "
-        "the height z ~ dl/2 of the lowest water particle (its friction grows as dl falls; the earlier form)",
+    shear_velocity: Literal["depth_mean", "depth_averaged", "first_particle"] = Field(
+        "depth_mean",
+        description="how the log law turns the water's speed du over the bed into u*: depth_mean = "
+        "u* = kappa du / ln(11 h / k_s) with h the water depth above the bed and du the depth-mean velocity of "
+        "the strip's water less the surface grain's (Keulegan 1938, whose U is the depth mean); depth_averaged = "
+        "the same law with du the lowest water particle's speed (a plug's; below the mean where the water column "
+        "is sheared, the form until session 22); first_particle = u* = kappa du / ln(30 z / k_s) at the height "
+        "z ~ dl/2 of the lowest water particle (its friction grows as dl falls; the earliest form)",
     )
     mobile_depth: float | Literal["sheet_flow", "coulomb"] = Field(
         "sheet_flow",

@@ -309,6 +309,7 @@ def bed_mobility_term(x, v, kind, phase, n_mat, n_press, prm, wk):
     bed_shields_number(
         x, v, kind, phase, lat.dl, er.erodes, er.submerged_weight, er.roughness, er.depth_law, er.rho_w, wk.strip_start,
         wk.strip_order, wk.strip_bed_top, wk.strip_theta, wk.strip_pair, wk.strip_shear, wk.strip_depth,
+        wk.strip_speed,
     )  # fmt: skip
     hold_resting_bed(
         x, v, kind, phase, n_mat, g.lo0, lat.dl, er.erodes, er.grain_d, er.theta_c, er.mobile_depth,
@@ -326,7 +327,7 @@ def bed_load_term(x, v, stress, kind, phase, dt, gx, gy, prm, wk):
         x, v, stress, wk.held, kind, phase, prm.eos.rho0, prm.lattice.dl, gx, gy, dt, prm.grid.period, er.bed_load_law,
         er.bed_load_rate, er.bed_load_sheet, er.bed_load_threshold, er.bed_load_slope,
         int(math.ceil(prm.lattice.re / prm.lattice.dl)), wk.strip_pair, wk.strip_theta, wk.strip_shear,
-        wk.strip_bed_top, wk.strip_depth, wk.bed_offset, wk.strip_start, wk.strip_order, wk.bed_load,
+        wk.strip_bed_top, wk.strip_depth, wk.strip_speed, wk.bed_offset, wk.strip_start, wk.strip_order, wk.bed_load,
     )  # fmt: skip
     wk.energy[Energy.BED_LOAD] += lift
     if exchanges > 0:

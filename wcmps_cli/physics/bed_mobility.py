@@ -10,8 +10,9 @@ bed grain here moves only where the water erodes it:
 - E1 (bed surface and water speed): per vertical strip of width dl, the lowest water particle
   and the highest sediment particle below it; the bed surface z_b is that particle + dl/2.
 - E2 (Shields number): u* = kappa |u_w - u_b| / ln(30 z / k_s) (rough-wall log law, z the height
-  of the water particle above z_b, k_s the roughness), or u* = kappa |u_w - u_b| / ln(11 h / k_s) (the same
-  law averaged over the water depth h above z_b: Keulegan 1938), theta = rho_w u*^2 / ((rho_g - rho_w) g d).
+  of the water particle above z_b, k_s the roughness), or u* = kappa |U_w - u_b| / ln(11 h / k_s) (the same
+  law averaged over the water depth h above z_b: Keulegan 1938, U_w the strip's depth-mean water velocity, or
+  the lowest water particle's), theta = rho_w u*^2 / ((rho_g - rho_w) g d).
 - E3 (mobile layer): where theta > theta_c, the grains less than delta below z_b are free;
   delta = 10 theta d (the sheet-flow layer of Sumer et al. 1996), at least one spacing dl.
 - E4 (rest): every other bed grain slower than the rest speed is held: u = 0, fixed in place,
@@ -57,6 +58,9 @@ from ..operators.rows import interleaved_row
 KARMAN = 0.41  # von Karman's constant [-]
 SHEET_FLOW = 10.0  # sheet-flow layer thickness delta / (theta d) (Sumer et al. 1996) [-]
 SPLASH_HEIGHT = 2.0  # water more than this many spacings above the bed surface does not shear it [-]
+# E2's forms (Material.erosion.shear_velocity): the log law at the lowest water particle; over the depth with that
+# particle's speed; over the depth with the strip's depth-mean water velocity
+SHEAR_VELOCITY_LAWS = {"first_particle": 0, "depth_averaged": 1, "depth_mean": 2}
 BED_LOAD_QUANTUM = 0.01  # a column of the bed load moves once its change reaches this many spacings (E7) [-]
 # Bed-load laws Phi = a (theta - theta_c)^1.5 as (a, theta_c) (model E7, Material.erosion.bed_load; the sheet law
 # of the two-layer model is not of this form: carry_bed_load, law 2)
@@ -88,30 +92,41 @@ def van_rijn_critical_shields(d_star: float) -> float:
 @njit(cache=True)
 def bed_shields_number(
     x, v, kind, phase, dl, erodes, submerged_weight, roughness, depth_law, rho_w, strip_start, strip_order, top,
-    theta, pair, shear, depth,
+    theta, pair, shear, depth, speed,
 ):  # fmt: skip
     """Per vertical strip s: the bed surface z_b = top[s] [m] and its Shields number theta[s] [-] (E1-E2).
 
     top[s]: the highest sediment particle below the strip's lowest water particle, + dl/2 (-inf: none).
-    theta[s] = rho_w u*^2 / W with u* = kappa |u_w - u_b| / max(ln(30 z / k_s), 1), z the height of that
-    water particle above z_b, or where depth_law[k] = 1, u* = kappa |u_w - u_b| / max(ln(11 h / k_s), 1) with
-    h the water depth above z_b (the strip's highest water particle + dl/2 - z_b, at least dl; the log law
-    averaged over the depth, Keulegan 1938: it does not depend on dl where the water moves as a plug);
+    theta[s] = rho_w u*^2 / W, by depth_law[k] (SHEAR_VELOCITY_LAWS):
+    - 0: u* = kappa |u_w - u_b| / max(ln(30 z / k_s), 1), u_w and z the lowest water particle's velocity and
+      height above z_b;
+    - 1: u* = kappa |u_w - u_b| / max(ln(11 h / k_s), 1) with h the water depth above z_b (the strip's highest
+      water particle + dl/2 - z_b, at least dl; the log law averaged over the depth, Keulegan 1938: it does not
+      depend on dl where the water moves as a plug);
+    - 2: the same with the strip's depth-mean water velocity U_w (the mean over its water particles, which
+      stand on a lattice) for u_w: Keulegan's U, also where the water column is sheared;
     0 without water on the bed, with the water more than 2 dl above it, or with a surface grain of a phase
     that does not erode (erodes[k] = 0).
-    submerged_weight, roughness, depth_law : (n_phases,) (rho_g - rho_w) g d [Pa], k_s [m] and 0/1, read for
-    the phase of the surface grain.  pair[s] = (water particle, surface grain) or (-1, -1); shear[s] = the bed
-    shear stress tau_b = rho_w u*^2 along u_w - u_b [Pa] (for :func:`add_bed_shear`); depth[s] = the water's depth
-    h above z_b (the strip's highest water particle + dl/2 - z_b; 0 without a pair) [m].
+    submerged_weight, roughness, depth_law : (n_phases,) (rho_g - rho_w) g d [Pa], k_s [m] and the form, read
+    for the phase of the surface grain.  pair[s] = (lowest water particle, surface grain) or (-1, -1); shear[s] =
+    the bed shear stress tau_b = rho_w u*^2 along u_w - u_b [Pa] (for :func:`add_bed_shear`, which puts it on
+    that pair); depth[s] = the water's depth h above z_b (the strip's highest water particle + dl/2 - z_b) [m] and
+    speed[s] = |u_w - u_b| [m/s], the speed the law took (both 0 without a pair; for the bed load, E7).
     Needs :func:`~wcmps_cli.physics.rheology.bin_strips` first.
     """
     for s in range(strip_start.shape[0] - 1):
         y_w = math.inf
         y_top = -math.inf
         jw = -1
+        sum_ux = 0.0  # the strip's water velocity, summed
+        sum_uy = 0.0
+        n_water = 0
         for q in range(strip_start[s], strip_start[s + 1]):
             j = strip_order[q]
             if kind[j] == Kind.FLUID:
+                sum_ux += v[j, 0]
+                sum_uy += v[j, 1]
+                n_water += 1
                 y_top = max(y_top, x[j, 1])
                 if x[j, 1] < y_w:
                     y_w = x[j, 1]
@@ -129,15 +144,21 @@ def bed_shields_number(
         pair[s, 1] = -1
         shear[s, 0] = 0.0
         shear[s, 1] = 0.0
+        speed[s] = 0.0
         if jw >= 0 and jb >= 0 and erodes[phase[jb]] != 0 and y_w - surface < SPLASH_HEIGHT * dl:
             k = phase[jb]
             if depth_law[k] != 0:
                 log_term = math.log(11.0 * max(y_top + 0.5 * dl - surface, dl) / roughness[k])
             else:
                 log_term = math.log(30.0 * max(y_w - surface, 0.5 * dl) / roughness[k])
-            dux = v[jw, 0] - v[jb, 0]
-            duy = v[jw, 1] - v[jb, 1]
+            if depth_law[k] == 2:
+                dux = sum_ux / n_water - v[jb, 0]
+                duy = sum_uy / n_water - v[jb, 1]
+            else:
+                dux = v[jw, 0] - v[jb, 0]
+                duy = v[jw, 1] - v[jb, 1]
             du = math.hypot(dux, duy)
+            speed[s] = du
             u_star = KARMAN * du / max(log_term, 1.0)
             tau_b = rho_w * u_star * u_star
             th = tau_b / submerged_weight[k]
@@ -260,7 +281,7 @@ def add_bed_shear(pair, shear, rho0, phase, dl, acc):
 @njit(cache=True)
 def carry_bed_load(
     x, v, stress, held, kind, phase, rho0, dl, gx, gy, dt, period, law, rate, coulomb, threshold, slope_factor,
-    half_width, pair, theta, shear, top, depth, offset, strip_start, strip_order, load,
+    half_width, pair, theta, shear, top, depth, speed, offset, strip_start, strip_order, load,
 ):  # fmt: skip
     """The sub-grid bed load of model E7: an Exner balance between strips that moves each strip's bed as a whole.
 
@@ -272,9 +293,10 @@ def carry_bed_load(
        - law 2, the equilibrium sheet of the two-layer model (Capart & Young 1998, Fraccarollo & Capart 2002):
          a layer at the bed's concentration, h_s = (theta - theta_c) d / (phi_s tan phi) deep (its Coulomb
          resistance (rho_g - rho_w) g phi_s h_s tan phi balances what tau_b exceeds the critical stress by),
-         carried at the water's speed U = |u_w - u_b| times the clear water's share (1 - h_s / h) of the depth h
-         above the bed, 0 where the sheet would fill the water: q = h_s (1 - h_s / h)_+ U, h_s = coulomb (theta -
-         threshold), coulomb = d / (phi_s tan phi) [m], the threshold the bed's critical Shields number.  The
+         carried at the water's speed U (``speed``, the one E2 took) times the clear water's share (1 - h_s / h)
+         of the depth h above the bed, 0 where the sheet would fill the water: q = h_s (1 - h_s / h)_+ U,
+         h_s = coulomb (theta - threshold), coulomb = d / (phi_s tan phi) [m], the threshold the bed's critical
+         Shields number.  The
          two-layer model has no such factor (its sheet carries at U to the front, where h -> 0); without it
          the load stops at the front's edge, the bed rises there in a step, and under the supercritical wave that
          step grows into a mound (docs/numerics.md, "A sub-grid bed load that moves whole columns").
@@ -300,7 +322,7 @@ def carry_bed_load(
     exchange.  Masses are exact (no particle is made or lost); the grains move without a velocity, so the
     potential energy the moves raise, sum rho_g dl^2 (-g . dx), is returned as a budget line of its own.
 
-    law, rate, coulomb, threshold, slope_factor : (n_phases,); pair, theta, shear, top, depth : per strip from
+    law, rate, coulomb, threshold, slope_factor : (n_phases,); pair, theta, shear, top, depth, speed : per strip from
     :func:`bed_shields_number`; strip_start, strip_order : the strips' particles (:func:`~wcmps_cli.physics.
     rheology.bin_strips`).  ``load`` (n_strips, 2), out: per strip, the flux through its face s + 1/2 [m^2/s of
     bed] and the depth h_s of the sheet it carries [m] (0 where none), for the analysis.  Returns (the potential
@@ -323,8 +345,7 @@ def carry_bed_load(
         load[s, 1] = sheet
         clear = max(1.0 - sheet / depth[s], 0.0)  # the clear water's share of the depth, which drives the layer
         if law[k] == 2:
-            jw = pair[s, 0]
-            q = sheet * clear * math.hypot(v[jw, 0] - v[jb, 0], v[jw, 1] - v[jb, 1])
+            q = sheet * clear * speed[s]
         else:
             q = rate[k] * excess**1.5 * clear
         q_strip[s] = q * shear[s, 0] / tau

@@ -133,7 +133,7 @@ def bed_shear_roughness(case: Case) -> tuple[float | None, str | None]:
     erosion = case.materials[names[0]].erosion if len(names) == 1 else None
     if erosion is None or not erosion.bed_shear:
         return None, f"the bed has no bed-shear law ({where}.bed_shear)"
-    if erosion.shear_velocity != "depth_averaged":
+    if erosion.shear_velocity == "first_particle":
         return None, f"{where}.shear_velocity is {erosion.shear_velocity}, not the log law over the flow depth"
     return erosion.nikuradse_roughness, None
 
