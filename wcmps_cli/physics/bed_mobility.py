@@ -296,10 +296,10 @@ def carry_bed_load(
          carried at the water's speed U (``speed``, the one E2 took) times the clear water's share (1 - h_s / h)
          of the depth h above the bed, 0 where the sheet would fill the water: q = h_s (1 - h_s / h)_+ U,
          h_s = coulomb (theta - threshold), coulomb = d / (phi_s tan phi) [m], the threshold the bed's critical
-         Shields number.  The
-         two-layer model has no such factor (its sheet carries at U to the front, where h -> 0); without it
-         the load stops at the front's edge, the bed rises there in a step, and under the supercritical wave that
-         step grows into a mound (docs/numerics.md, "A sub-grid bed load that moves whole columns").
+         Shields number.  The two-layer model has no such factor (its sheet carries at U to the front, where
+         h -> 0); without it the load stops at the front's edge, the bed rises there in a step, and under the
+         supercritical wave that step grows into a mound (docs/numerics.md, "A sub-grid bed load that moves
+         whole columns").
        The flux is averaged over the 2 half_width + 1 strips around s that have a bed under water (the
        particle-scale noise of the water's speed is not the flux's).
     2. The flux through the face between two strips is the upwind one, max(q_left, 0) + min(q_right, 0), less
