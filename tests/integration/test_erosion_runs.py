@@ -85,7 +85,7 @@ def test_the_bed_load_lowers_the_bed_at_the_gate_in_whole_columns_and_nothing_ah
         assert max(abs(c) for c in kind["closure"]) < 1e-9
 
 
-@pytest.mark.parametrize("shear_velocity", ["depth_averaged", "first_particle"])
+@pytest.mark.parametrize("shear_velocity", ["depth_mean", "first_particle"])
 # with the bed load the tank is a step plan of its own, one more compilation on a fresh clone (~30 s): validation tier
 @pytest.mark.parametrize("bed_load", ["none", pytest.param("sheet", marks=pytest.mark.validation)])
 def test_a_bed_under_still_water_is_held_and_the_tank_stays_hydrostatic(shear_velocity, bed_load):
