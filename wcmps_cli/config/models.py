@@ -176,7 +176,8 @@ class Erosion(Strict):
     bed_shear: bool = Field(
         False,
         description="apply that bed shear stress rho_w u*^2 between the lowest water particle and the surface grain "
-        "of each strip (a wall function for the turbulent shear the resolved laminar water does not carry)",
+        "of each strip (a wall function for the turbulent shear the resolved laminar water does not carry); it is "
+        "then the water's whole shear on the held bed: water passes no viscous shear to a held grain",
     )
     bed_load: Literal["none", "meyer_peter_mueller", "wong_parker", "wilson", "sheet"] = Field(
         "none",
