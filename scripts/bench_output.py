@@ -19,7 +19,7 @@ from pathlib import Path
 
 from wcmps_cli.config import load_case
 from wcmps_cli.io.run_folder import RunFolder
-from wcmps_cli.runner import execute
+from wcmps_cli.runner import Run, execute
 from wcmps_cli.simulation import Simulation
 
 
@@ -33,10 +33,10 @@ def timed_run(end: float, frame_interval: str, root: Path, dl: list[str]) -> tup
             f"output.frame_interval={frame_interval}",
         ],
     )
-    sim = Simulation(case)
+    run = Run(case)
     folder = RunFolder(root, echo=None)
     w0, c0 = time.perf_counter(), time.process_time()
-    execute(sim, folder)
+    execute(run, folder)
     wall, cpu = time.perf_counter() - w0, time.process_time() - c0
     folder.close()
     return wall, cpu

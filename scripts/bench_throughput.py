@@ -64,7 +64,7 @@ def kernel_profile(sim: Simulation, repeats: int = 20, batches: int = 5) -> dict
         "pressure_gradient": lambda: stepper.pressure_gradient_term(
             plan, s.p, s.x, s.kind, s.phase, n_mat, reuse, prm, wk
         ),
-        "guards": lambda: stepper.check_guards(s.x, s.v, wk.nd, n_mat, prm, wk.info),
+        "guards": lambda: stepper.check_guards(s.x, s.v, s.kind, wk.nd, n_mat, plan.bed_load, prm, wk.info),
     }
     if plan.rheology:
         calls["rheology"] = lambda: stepper.material_viscosity_term(
