@@ -7,7 +7,14 @@ import os
 import numba
 import pytest
 
-from .helpers import coarse_case, compile_threads, is_unit_test, start_generic_compile, wait_for_generic_compile
+from .helpers import (
+    coarse_case,
+    compile_threads,
+    is_unit_test,
+    runs_without_the_step,
+    start_generic_compile,
+    wait_for_generic_compile,
+)
 from .helpers import water_run_args as _water_run_args
 
 # The tests run the step of some thirty plans: the generic step (one compile for all of them) is cheaper than thirty
@@ -44,11 +51,22 @@ def pytest_configure(config):
 
 
 def pytest_collection_modifyitems(config, items):
-    """The unit tests first (a stable sort, the same on every worker), so that they run while the step compiles."""
-    items.sort(key=lambda item: not is_unit_test(item))
+    """The tests that need no step first (a stable sort, the same on every worker), so that they run while the step
+    compiles: the unit tests, then those marked ``no_step``, the slow ones (a compile into a cache of its own, a
+    wheel build) before the quick ones."""
+
+    def rank(item) -> int:
+        if is_unit_test(item):
+            return 0
+        if runs_without_the_step(item):
+            return 1 if item.get_closest_marker("slow") is not None else 2
+        return 3
+
+    items.sort(key=rank)
 
 
 def pytest_runtest_setup(item):
-    """A test outside tests/unit may run the step: it waits for the background compile (helpers)."""
-    if not is_unit_test(item):
+    """A test outside tests/unit that is not marked ``no_step`` may run the step: it waits for the background
+    compile (helpers)."""
+    if not runs_without_the_step(item):
         wait_for_generic_compile()

@@ -201,3 +201,9 @@ def wait_for_generic_compile() -> None:
 def is_unit_test(item) -> bool:
     """The pytest item is in tests/unit."""
     return Path(str(item.fspath)).parent.name == "unit"
+
+
+def runs_without_the_step(item) -> bool:
+    """The pytest item needs no compiled step of the tests' cache: a unit test, or one marked ``no_step`` (it
+    validates and stops, or compiles into a cache of its own).  Such tests run while the generic step compiles."""
+    return is_unit_test(item) or item.get_closest_marker("no_step") is not None

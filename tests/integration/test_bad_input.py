@@ -14,7 +14,7 @@ from wcmps_cli.cli import main
 
 from ..helpers import CASES
 
-pytestmark = pytest.mark.integration
+pytestmark = [pytest.mark.integration, pytest.mark.no_step]  # every case is refused before a step
 
 BASE = (CASES / "dambreak_water.yaml").read_text()
 

@@ -22,6 +22,7 @@ def invoke(*args: str):
     return CliRunner().invoke(main, list(args))
 
 
+@pytest.mark.no_step
 def test_cases_lists_the_shipped_cases_and_studies():
     r = invoke("cases")
     assert r.exit_code == 0, r.output
@@ -30,6 +31,7 @@ def test_cases_lists_the_shipped_cases_and_studies():
     assert names >= {p.stem for p in (ROOT / "cases").glob("*.yaml")}
 
 
+@pytest.mark.no_step
 def test_validate_every_shipped_file_and_by_name():
     files = [str(p) for p in case_files() + study_files()]
     r = invoke("validate", *files)
@@ -40,6 +42,7 @@ def test_validate_every_shipped_file_and_by_name():
     assert r.exit_code == 0 and "dambreak_water: ok" in r.output and "stress_suite: ok (study" in r.output
 
 
+@pytest.mark.no_step
 def test_validate_warns_of_an_analysis_section_that_contradicts_the_geometry(tmp_path):
     """A column changed with --set, or in a study's variants, and analysis.column_height left: a warning, exit 0."""
     r = invoke("validate", "dambreak_water", "--set", "geometry.blocks.0.hi=[0.146, 0.1]")
@@ -60,11 +63,13 @@ def test_validate_warns_of_an_analysis_section_that_contradicts_the_geometry(tmp
     assert r.exit_code == 0 and "warning" not in r.output
 
 
+@pytest.mark.no_step
 def test_schema_check():
     r = invoke("schema", "--check", "--out", str(ROOT / "schemas" / "case.schema.json"))
     assert r.exit_code == 0, r.output
 
 
+@pytest.mark.no_step
 def test_info_reports_lattice_sound_speed_and_dt():
     r = invoke("info", str(ROOT / "cases" / "dambreak_water.yaml"), "--set", "numerics.dl=0.0073")
     assert r.exit_code == 0, r.output

@@ -28,6 +28,7 @@ def _timed_lines(args: list[str], env: dict[str, str], timeout: float = 300) -> 
 
 
 @pytest.mark.slow
+@pytest.mark.no_step  # its own, empty cache
 def test_compile_then_info_and_run_see_the_cache(tmp_path):
     """In an empty cache: info says not cached; compile says so on its first line, before compiling, then
     compiles; info then says cached, and a run says so on its first line and loads the step instead of
@@ -58,6 +59,7 @@ def test_compile_then_info_and_run_see_the_cache(tmp_path):
     assert log[0].endswith("compiled kernels cached") and "loaded from the cache" in log[2], log[:3]
 
 
+@pytest.mark.no_step
 def test_the_first_line_says_compiling_before_anything_is_compiled(monkeypatch, tmp_path):
     """The first line of a run comes before the set-up (which compiles): it names the state of the cache."""
     events: list[str] = []
@@ -88,6 +90,7 @@ class _Sim:
         self.clock = _Clock(0.0, 0)
 
 
+@pytest.mark.no_step
 def test_progress_times_the_steps_not_the_compile(monkeypatch):
     """The rate and the ETA start at the first progress call (after the first steps), so a compile before it
     does not enter them: 0.01 s simulated per wall second after a 60 s compile gives an ETA of 9 s, not 540."""
@@ -106,6 +109,7 @@ def test_progress_times_the_steps_not_the_compile(monkeypatch):
     assert len(lines) == 2 and "ETA 9 s" in lines[1] and "1,000 steps/s" in lines[1], lines
 
 
+@pytest.mark.no_step
 def test_compile_without_a_case_compiles_the_generic_step(monkeypatch):
     """``wcmps compile`` alone compiles the generic step (one compile serves every plan)."""
     from click.testing import CliRunner

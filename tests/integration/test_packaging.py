@@ -10,7 +10,7 @@ import pytest
 
 from ..helpers import CASES, ROOT
 
-pytestmark = [pytest.mark.integration, pytest.mark.slow]
+pytestmark = [pytest.mark.integration, pytest.mark.slow, pytest.mark.no_step]
 
 
 def test_the_wheel_ships_the_cases_and_the_reference_data(tmp_path):
