@@ -29,6 +29,7 @@ from .geometry.scene import build_scene, estimate_counts
 from .integrator.plan import StepPlan, as_codes, build_plan, describe
 from .integrator.specialise import compile_counts, step_function
 from .neighbours.cell_list import material_cell_order
+from .physics.initial_state import load_hydrostatically
 from .state import ParticleState
 
 # Typical throughput on 2 cores, for run-time estimates (see scripts/bench_throughput.py) [particle-steps/s].
@@ -182,6 +183,8 @@ class Simulation:
         if state is None:
             check_resources(case, prm=self.prm)
         self.state = state if state is not None else build_scene(case)
+        if state is None and case.numerics.initial_pressure == "hydrostatic":
+            self._load_hydrostatically()
         self.state.check_sorted()
         self.clock = clock or Clock()
         self.initial_counts = self.state.counts()
@@ -196,6 +199,15 @@ class Simulation:
         self.events: list[str] = []
         self._cg_unconverged = 0  # unconverged CG solves already reported
         self.on_event: Callable[[str], None] = lambda msg: None
+
+    def _load_hydrostatically(self) -> None:
+        """numerics.initial_pressure: hydrostatic (:mod:`~wcmps_cli.physics.initial_state`): the material at t = 0
+        compressed to carry its weight, or, with the continuity density, its pressure set to it."""
+        lat, s = self.prm.lattice, self.state
+        load_hydrostatically(
+            s.x, s.p, s.phase, s.n_material, self.prm.eos.rho0, lat.dl, self.prm.grid.lo0, -self.prm.forces.gy,
+            self.prm.eos.c0, lat.n0, lat.n1, lat.dim, move=self.case.numerics.density == "summation",
+        )  # fmt: skip
 
     @classmethod
     def from_snapshot(cls, snap: Snapshot, case: Case | None = None) -> Simulation:

@@ -645,6 +645,13 @@ class Numerics(Strict):
     gravity_ramp: float = Field(
         0.0, ge=0.0, description="gravity is ramped smoothly from 0 over this time [s] (settling runs only)"
     )
+    initial_pressure: Literal["lattice", "hydrostatic"] = Field(
+        "lattice",
+        description="the material at t = 0: lattice = the undisturbed lattice, n = n0 and p = 0 (under full gravity "
+        "the columns then load themselves in an acoustic transient); hydrostatic = each vertical column compressed "
+        "so that its Tait pressure (Eq. 13) is the weight of the material above, rho g depth (needs gravity_ramp: "
+        "0; docs/numerics.md, 'The material loaded at t = 0')",
+    )
     max_density_deviation: float = Field(
         0.2, gt=0.0, description="guard: stop when n*/n0 - 1 of a material particle exceeds this [-]"
     )
@@ -665,6 +672,16 @@ class Numerics(Strict):
             raise ValueError(
                 "free_surface_pressure: hydrostatic needs density: summation (the continuity density keeps no "
                 "free-surface rows to extrapolate)"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _initial_pressure_under_full_gravity(self):
+        if self.initial_pressure == "hydrostatic" and self.gravity_ramp > 0.0:
+            raise ValueError(
+                "initial_pressure: hydrostatic loads the material with its whole weight at t = 0, but gravity_ramp "
+                f"= {self.gravity_ramp} s starts gravity at 0: set one of them (gravity_ramp: 0, or initial_pressure: "
+                "lattice)"
             )
         return self
 
