@@ -10,8 +10,9 @@
 # Reference: R = (L_f - L_i)/L_i = 1.8 a (Lajeunesse 2005), 1.2 a (Lube 2005) as the lower edge;
 # H_f = H_i for a < 0.7; Tc = sqrt(H_i/g) = 0.078 s (granular_collapse_scaling_laws.csv, docs/validation.md 3.5).
 # Spacing (session 19): dl = 1.25 mm, the coarsest at which the numerical terms (artificial viscosity, collisions,
-# pressure) take under 10 % of the energy dissipated: 16.6 / 7.0 / 4.2 % at 2.5 / 1.25 / 0.625 mm, R = 0.966 / 1.090 /
-# 1.179, R of the layer thicker than a grain 0.975 / 0.950 / 0.969 (cases/studies/granular_resolution.yaml).  R of
+# pressure) take under 10 % of the energy dissipated: 16.8 / 7.3 / 4.2 % at 2.5 / 1.25 / 0.625 mm, R = 0.988 / 1.054 /
+# 1.177, R of the layer thicker than a grain 1.000 / 0.963 / 0.950 (session 23's re-measurement of session 19's code;
+# cases/studies/granular_resolution.yaml).  R of
 # the particles' extent is not converged: a tip one particle thick, thinner than a grain, runs on (docs/numerics.md).
 # Run: wcmps run cases/granular_collapse_lajeunesse2005.yaml  (dl = 1.25 mm: 5,472 particles, ~70 s on one thread;
 #      --set numerics.dl=0.0025 for a 10 s look)

@@ -9,7 +9,9 @@
 # -5.21 / -3.29 / -2.63 deg from 32 deg (1,577 / 4,726 / 15,836 particles, 20 / 154 / 1,415 s).
 # Session 19, with the hydrostatic smoothing of Eq. 20 (the dry default now; docs/numerics.md, "The surface grains'
 # pressure"): R = 0.966 / 1.090 / 1.179, the grain layer 0.975 / 0.950 / 0.969, numerical share 16.6 / 7.0 / 4.2 %
-# (9 / 68 / 589 s); the wedge +0.8 deg at 2.5 mm.  The collapse's shipped spacing is now 1.25 mm.
+# (9 / 68 / 589 s); the wedge +0.8 deg at 2.5 mm.  The collapse's shipped spacing is now 1.25 mm.  Session 23, the
+# collapse again (the code unchanged for it since session 19's last commit, which gives the same): R = 0.988 / 1.054 /
+# 1.177, the grain layer 1.000 / 0.963 / 0.950, numerical share 16.8 / 7.3 / 4.2 % (15 / 112 / 837 s, 1 thread).
 # Run: wcmps study cases/studies/granular_resolution.yaml --workers 2   (~25 min on 2 cores)
 study: granular_resolution
 description: >
