@@ -62,3 +62,15 @@ def test_restart_of_an_elastic_run_is_bit_identical(tmp_path):
     assert first.sim.clock.step == second.sim.clock.step
     for f in ("x", "v", "p", "stress"):
         assert np.array_equal(getattr(first.sim.state, f), getattr(second.sim.state, f)), f
+
+
+def test_a_layer_started_loaded_keeps_its_lithostatic_stress():
+    """The glass-bead layer at rest at dl = 5 mm from the hydrostatic start (numerics.initial_pressure, model M14)
+    against the same layer from the lattice.  At the shipped 2.5 mm p' is within 0.028 of lithostatic from the
+    loaded start and 0.204 from the lattice, which loads itself first (docs/numerics.md, 'The material loaded at
+    t = 0'); here 0.050 against 0.204, the largest displacement 0.022 dl against 0.039.  Bounds: the loaded layer's
+    p' error at most half the lattice's, and its grains no more mobile."""
+    lattice = heap("granular_layer_at_rest")
+    loaded = heap("granular_layer_at_rest", "numerics.initial_pressure=hydrostatic")
+    assert loaded["p_eff_l2_rel"] < 0.5 * lattice["p_eff_l2_rel"]
+    assert loaded["displacement_max_over_dl"] <= lattice["displacement_max_over_dl"]
