@@ -182,9 +182,10 @@ class Simulation:
         self.prm = params_mod.from_case(case)
         if state is None:
             check_resources(case, prm=self.prm)
-        self.state = state if state is not None else build_scene(case)
-        if state is None and case.numerics.initial_pressure == "hydrostatic":
-            self._load_hydrostatically()
+            state = build_scene(case)
+            if case.numerics.initial_pressure == "hydrostatic":  # the built scene only: a restart continues its state
+                self._load_hydrostatically(state)
+        self.state = state
         self.state.check_sorted()
         self.clock = clock or Clock()
         self.initial_counts = self.state.counts()
@@ -200,10 +201,10 @@ class Simulation:
         self._cg_unconverged = 0  # unconverged CG solves already reported
         self.on_event: Callable[[str], None] = lambda msg: None
 
-    def _load_hydrostatically(self) -> None:
-        """numerics.initial_pressure: hydrostatic (:mod:`~wcmps_cli.physics.initial_state`): the material at t = 0
-        compressed to carry its weight, or, with the continuity density, its pressure set to it."""
-        lat, s = self.prm.lattice, self.state
+    def _load_hydrostatically(self, s: ParticleState) -> None:
+        """numerics.initial_pressure: hydrostatic (:mod:`~wcmps_cli.physics.initial_state`): the material of the
+        built scene ``s`` compressed to carry its weight, or, with the continuity density, its pressure set to it."""
+        lat = self.prm.lattice
         load_hydrostatically(
             s.x, s.p, s.phase, s.n_material, self.prm.eos.rho0, lat.dl, self.prm.grid.lo0, -self.prm.forces.gy,
             self.prm.eos.c0, lat.n0, lat.n1, lat.dim, move=self.case.numerics.density == "summation",

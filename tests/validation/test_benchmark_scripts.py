@@ -50,4 +50,7 @@ def test_the_other_benchmarks_run(script, args):
         cwd=ROOT, env=cli_env(), capture_output=True, text=True, timeout=900,
     )  # fmt: skip
     assert r.returncode == 0, r.stderr[-2000:]
-    assert ("bytes per particle" in r.stdout) if script == "bench_output.py" else json.loads(r.stdout.splitlines()[-1])
+    if script == "bench_output.py":
+        assert "bytes per particle per frame" in r.stdout
+    else:
+        assert json.loads(r.stdout.splitlines()[-1])["steps"] == 10

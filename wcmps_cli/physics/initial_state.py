@@ -29,25 +29,31 @@ import numpy as np
 from .eos import GAMMA
 
 
+def _sum_before_in_strip(x: np.ndarray, values: np.ndarray, dl: float, lo0: float, downward: bool) -> np.ndarray:
+    """For each particle, the sum of ``values`` over the particles of its strip (width dl from lo0 [m]) above it
+    (``downward``) or below it: a running sum over the strip's particles in height order, restarted per strip."""
+    strip = np.floor((x[:, 0] - lo0) / dl).astype(np.int64)
+    order = np.lexsort((-x[:, 1] if downward else x[:, 1], strip))
+    v = values[order]
+    before = np.cumsum(v) - v  # over everything earlier in the sorted order ...
+    s = strip[order]
+    first = np.r_[True, s[1:] != s[:-1]]
+    start = np.maximum.accumulate(np.where(first, np.arange(len(s)), 0))
+    out = np.empty(len(x))
+    out[order] = before - before[start]  # ... less the strips before its own
+    return out
+
+
 def weight_above(x: np.ndarray, rho: np.ndarray, dl: float, lo0: float, g_down: float) -> np.ndarray:
     """p_i = g_down (sum over the particles above i in its strip of rho_j dl + rho_i dl / 2) [Pa] (module docstring).
 
     x : (n, 2) positions [m] of the material particles; rho : (n,) their reference densities [kg/m^3]; dl [m]; lo0 :
     the strips' origin [m]; g_down : gravity's downward component [m/s^2] (0 or less: no weight).
     """
-    p = np.zeros(len(x))
     if g_down <= 0.0 or len(x) == 0:
-        return p
-    strip = np.floor((x[:, 0] - lo0) / dl).astype(np.int64)
-    order = np.lexsort((-x[:, 1], strip))  # by strip, then from the top down
-    cells = rho[order] * g_down * dl  # the weight of each particle's cell per unit area [Pa]
-    s = strip[order]
-    above = np.cumsum(cells) - cells  # the weight of the cells before this one in the sorted order ...
-    first = np.r_[True, s[1:] != s[:-1]]
-    start = np.maximum.accumulate(np.where(first, np.arange(len(s)), 0))
-    above -= (np.cumsum(cells) - cells)[start]  # ... less that of the strips before its own
-    p[order] = above + 0.5 * cells
-    return p
+        return np.zeros(len(x))
+    cells = rho * g_down * dl  # the weight of each particle's cell per unit area [Pa]
+    return _sum_before_in_strip(x, cells, dl, lo0, downward=True) + 0.5 * cells
 
 
 def vertical_strain(p: np.ndarray, rho: np.ndarray, c0: float, n0: float, n1: float, dim: int) -> np.ndarray:
@@ -61,15 +67,8 @@ def compress_columns(x: np.ndarray, strain: np.ndarray, dl: float, lo0: float) -
     """Shorten each particle's cell by strain dl from the bottom of its strip up (module docstring); x in place."""
     if len(x) == 0:
         return
-    strip = np.floor((x[:, 0] - lo0) / dl).astype(np.int64)
-    order = np.lexsort((x[:, 1], strip))  # by strip, from the bottom up
-    shrink = strain[order] * dl
-    s = strip[order]
-    below = np.cumsum(shrink) - shrink
-    first = np.r_[True, s[1:] != s[:-1]]
-    start = np.maximum.accumulate(np.where(first, np.arange(len(s)), 0))
-    below -= (np.cumsum(shrink) - shrink)[start]
-    x[order, 1] -= below + 0.5 * shrink
+    shrink = strain * dl
+    x[:, 1] -= _sum_before_in_strip(x, shrink, dl, lo0, downward=False) + 0.5 * shrink
 
 
 def load_hydrostatically(x, p, phase, n_material, rho0, dl, lo0, g_down, c0, n0, n1, dim, move: bool) -> None:
