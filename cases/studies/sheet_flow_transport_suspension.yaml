@@ -1,0 +1,25 @@
+# The steady-transport channel (cases/sheet_flow_channel.yaml, the grains as particles) with the free grains as a
+# dense suspension (model E8, `erosion.mobile_rheology: suspension`): a grain the water has freed (E3) loses the
+# bed's Coulomb strength and takes the Krieger-Dougherty viscosity of water at the bed's fraction, 0.044 Pa s.
+# Option (b) of issue 23 in the steady-transport check, side by side with sheet_flow_transport.yaml (the shipped
+# bed's law on the free grains) and sheet_flow_transport_mu_i.yaml (a mu(I) bed).  The wall function (E5) stays on:
+# in the channel it is what carries the water's weight.
+# Run: wcmps study cases/studies/sheet_flow_transport_suspension.yaml --workers 2
+study: sheet_flow_transport_suspension
+description: >
+  The transport channel of sheet_flow_transport with the free grains as a dense suspension (E8).
+base: ../sheet_flow_channel.yaml
+set: ["materials.pvc_bed.erosion.mobile_rheology=suspension"]
+variants:
+  - name: suspension_theta_0.05
+    set: ["gravity=[0.004635, -9.809999]", "geometry.blocks.1.velocity=[0.397, 0.0]"]
+  - name: suspension_theta_0.1
+    set: ["gravity=[0.009270, -9.809996]", "geometry.blocks.1.velocity=[0.561, 0.0]"]
+  - name: suspension_theta_0.2
+    set: ["gravity=[0.018541, -9.809982]", "geometry.blocks.1.velocity=[0.794, 0.0]"]
+  - name: suspension_theta_0.3
+    set: ["gravity=[0.027811, -9.809961]", "geometry.blocks.1.velocity=[0.972, 0.0]"]
+  - name: suspension_theta_0.5
+    set: ["gravity=[0.046352, -9.80989]", "geometry.blocks.1.velocity=[1.255, 0.0]"]
+columns: [shields_number, phi, phi_mpm, phi_wong_parker, phi_ratio_mpm, phi_ratio_wong_parker, sheet_thickness_over_d,
+          sheet_thickness_over_d_sumer, q_w, depth_averaged_velocity, froude_number, q_s_change, q_w_change]
