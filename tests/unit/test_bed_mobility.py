@@ -547,12 +547,49 @@ def test_the_suspension_needs_free_grains_and_a_packing_below_phi_m():
 
 
 def test_only_the_free_grains_of_a_suspending_phase_lose_their_strength():
-    """Rows: water, a held grain, a free grain, a free grain of a phase that keeps its law."""
+    """Rows: water, a held grain, a free grain, a free grain of a phase that keeps its law; one strip whose mobile
+    layer holds the free grain's whole row (E8)."""
     kind = np.array([Kind.FLUID, Kind.SEDIMENT, Kind.SEDIMENT, Kind.SEDIMENT], np.int8)
     phase = np.array([0, 1, 1, 2], np.int64)
     held = np.array([0, 1, 0, 0], np.int8)
+    x = np.array([[0.005, 0.3], [0.005, 0.1], [0.005, 0.195], [0.005, 0.195]])  # the surface row, dl = 1 cm
     mu = np.full(4, 7.0)
     tau = np.full(4, 50.0)
-    bm.suspend_free_grains(kind, phase, held, np.array([0.0, 0.044, 0.0]), 4, mu, tau)
+    d, sheet = np.full(3, 0.0035), np.full(3, 10.0)
+    top, theta, theta_c = np.array([0.2]), np.array([0.5]), np.full(3, 0.043)  # delta = 10 theta d = 17.5 mm
+    bm.suspend_free_grains(
+        x, kind, phase, held, np.array([0.0, 0.044, 0.0]), 4, 0.0, 0.01, top, theta, theta_c, d, np.zeros(3), sheet,
+        mu, tau,
+    )  # fmt: skip
     np.testing.assert_array_equal(mu, [7.0, 7.0, 0.044, 7.0])
     np.testing.assert_array_equal(tau, [50.0, 50.0, 0.0, 50.0])
+
+
+@pytest.mark.parametrize(
+    ("depth", "theta", "share"),
+    [
+        (0.0025, 0.1, 0.7),  # the surface grain: delta = 10 theta d = 3.5 mm of its 5 mm row
+        (0.0025, 0.2, 1.0),  # delta = 7 mm covers the row
+        (0.0075, 0.2, 0.4),  # the second row: 2 of its 5 mm under the surface row are in the layer
+        (0.0125, 0.2, 0.0),  # the third row: below the layer, keeps the law
+        (0.0025, 0.04, 0.0),  # theta < theta_c: no layer; a grain still moving keeps the law (and comes to rest)
+        (-0.01, 0.04, 1.0),  # a grain in the water, above the bed surface
+    ],
+)
+def test_a_row_partly_in_the_mobile_layer_flows_as_the_layer_and_the_still_bed_in_series(depth, theta, share):
+    """E8 with a layer thinner than the spacing: the row's share f in the layer shears, the rest lies still (in
+    series), so the row has no yield stress, and the particle, which carries the row's mean velocity f u_top / 2,
+    passes the layer's stress mu_s u_top / (f dl) with the viscosity mu_s / f^2; never above its law's."""
+    dl, top, mu_s, law = 0.005, 0.05, 0.044, 1.5
+    kind = np.array([Kind.SEDIMENT], np.int8)
+    x = np.array([[0.0025, top - depth]])
+    mu, tau = np.array([law]), np.array([30.0])
+    bm.suspend_free_grains(
+        x, kind, np.zeros(1, np.int64), np.zeros(1, np.int8), np.array([mu_s]), 1, 0.0, dl, np.array([top]),
+        np.array([theta]), np.array([0.043]), np.array([0.0035]), np.zeros(1), np.array([10.0]), mu, tau,
+    )  # fmt: skip
+    if share == 0.0:
+        assert (mu[0], tau[0]) == (law, 30.0)
+    else:
+        assert tau[0] == 0.0
+        assert mu[0] == pytest.approx(min(mu_s / share**2, law), rel=1e-12)

@@ -388,7 +388,11 @@ def material_viscosity_term(plan, x, v, p, kind, phase, n_mat, n_press, reuse_st
         wk.mu_eff, wk.tau_y,
     )  # fmt: skip
     if plan.suspension:  # the free grains as a dense suspension (E8)
-        suspend_free_grains(kind, phase, wk.held, prm.erosion.suspension_mu, n_mat, wk.mu_eff, wk.tau_y)
+        er = prm.erosion
+        suspend_free_grains(
+            x, kind, phase, wk.held, er.suspension_mu, n_mat, prm.grid.lo0, lat.dl, wk.strip_bed_top, wk.strip_theta,
+            er.theta_c, er.grain_d, er.mobile_depth, er.sheet_coefficient, wk.mu_eff, wk.tau_y,
+        )  # fmt: skip
     if plan.viscous == ViscousTerm.IMPLICIT:
         return 0.0  # no viscous dt limit to find (stable_dt)
     nu_mat = max_kinematic_viscosity(wk.mu_eff, phase, prm.eos.rho0, n_mat, wk.held, plan.erosion)

@@ -180,6 +180,15 @@ def bed_shields_number(
         depth[s] = y_top + 0.5 * dl - surface if jw >= 0 and jb >= 0 else 0.0
 
 
+@njit(cache=True, inline="always")
+def mobile_layer_depth(theta, theta_c, grain_d, mobile_depth, sheet_coefficient):
+    """delta [m]: the mobile layer's depth under a bed surface of Shields number theta (E3), 0 at or below
+    theta_c; mobile_depth [m] a set depth or sheet_coefficient [-] times theta d (one of the two is 0)."""
+    if not theta > theta_c:
+        return 0.0
+    return mobile_depth + sheet_coefficient * theta * grain_d
+
+
 @njit(cache=True, parallel=True)
 def hold_resting_bed(x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c, mobile_depth, sheet_coefficient,
                      rest_speed, top, theta, held, stood):  # fmt: skip
@@ -208,7 +217,7 @@ def hold_resting_bed(x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c
             continue
         th = theta[s]
         if th > theta_c[k]:
-            layer = mobile_depth[k] + sheet_coefficient[k] * th * grain_d[k]
+            layer = mobile_layer_depth(th, theta_c[k], grain_d[k], mobile_depth[k], sheet_coefficient[k])
             if depth < max(layer, dl):
                 continue
         if v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] < rest_speed[k] * rest_speed[k]:
@@ -517,12 +526,32 @@ def stood_still_boundary(kind):
     return ((kind == Kind.WALL) | (kind == Kind.GHOST)).astype(np.int8)
 
 
+@njit(cache=True, inline="always")
+def row_fraction_in_layer(depth, layer, dl):
+    """f [-]: the share of a grain's row, depth +- dl/2 below the bed surface [m], that lies above the bottom of a
+    mobile layer ``layer`` [m] deep (in the layer, or above the surface); layer / dl for the surface grain (depth
+    dl/2), up to 1."""
+    return min(max((layer - (depth - 0.5 * dl)) / dl, 0.0), 1.0)
+
+
 @njit(cache=True, parallel=True)
-def suspend_free_grains(kind, phase, held, suspension_mu, n_mat, mu_eff, tau_y):
-    """E8: every free (not held) sediment row i < n_mat of a phase with suspension_mu > 0 gets mu_eff =
-    suspension_mu [Pa s] and tau_y = 0 [Pa], in place of its law's (model Eq. 2-5, S1).  held : (n,) int8."""
+def suspend_free_grains(x, kind, phase, held, suspension_mu, n_mat, lo0, dl, top, theta, theta_c, grain_d,
+                        mobile_depth, sheet_coefficient, mu_eff, tau_y):  # fmt: skip
+    """E8: a free (not held) sediment row i < n_mat of a phase with suspension_mu > 0 [Pa s] stands for the bed
+    material of its row, whose share f (:func:`row_fraction_in_layer`) in the mobile layer of its strip (E3) has lost
+    the bed's Coulomb strength and flows as a suspension of viscosity suspension_mu, while the rest lies still on the
+    bed below it.  The two in series: tau_y = 0 [Pa] and mu_eff = min(suspension_mu / f, the law's mu_eff), in place
+    of its law's (model Eq. 2-5, S1); f = 0 (a grain still moving below the layer) keeps the law.  top, theta :
+    (n_strips,) the strips' bed surface [m] and Shields number (E1-E2); held : (n,) int8."""
+    ns = top.shape[0]
     for i in prange(n_mat):
-        mu = suspension_mu[phase[i]]
-        if kind[i] == Kind.SEDIMENT and mu > 0.0 and held[i] == 0:
-            mu_eff[i] = mu
+        k = phase[i]
+        mu = suspension_mu[k]
+        if kind[i] != Kind.SEDIMENT or not mu > 0.0 or held[i] != 0:
+            continue
+        s = cell_index(x[i, 0], lo0, dl, ns)
+        layer = mobile_layer_depth(theta[s], theta_c[k], grain_d[k], mobile_depth[k], sheet_coefficient[k])
+        f = row_fraction_in_layer(top[s] - x[i, 1], layer, dl)
+        if f > 0.0:
+            mu_eff[i] = min(mu / (f * f), mu_eff[i])
             tau_y[i] = 0.0
