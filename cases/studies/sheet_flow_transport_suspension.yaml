@@ -4,7 +4,12 @@
 # Option (b) of issue 23 in the steady-transport check, side by side with sheet_flow_transport.yaml (the shipped
 # bed's law on the free grains) and sheet_flow_transport_mu_i.yaml (a mu(I) bed).  The wall function (E5) stays on:
 # in the channel it is what carries the water's weight.
-# Run: wcmps study cases/studies/sheet_flow_transport_suspension.yaml --workers 2
+# Measured (session 30, dl = 5 mm, 4,000 particles, 1 thread each, 301-370 s a run): Phi / MPM = 20 / 2.8 / 0.52 /
+# 0.56 / 0.56 and Phi / Wong-Parker = 609 / 6.1 / 1.08 / 1.15 / 1.13 at theta = 0.05 / 0.1 / 0.2 / 0.3 / 0.5; the
+# water steady within 0.1-3.4 %.  With whole rows freed (session 29's E8): 190 / 6.9 / 0.62 / 0.61 / 0.59 of MPM.
+# At dl = 1 cm the fluxes differ by factors of 0.13-4.6: not converged (docs/numerics.md, "A mobile layer thinner
+# than a spacing").
+# Run: wcmps study cases/studies/sheet_flow_transport_suspension.yaml --workers 2   (~17 min on 2 cores)
 study: sheet_flow_transport_suspension
 description: >
   The transport channel of sheet_flow_transport with the free grains as a dense suspension (E8).
