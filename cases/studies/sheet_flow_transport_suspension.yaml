@@ -8,7 +8,9 @@
 # 0.56 / 0.56 and Phi / Wong-Parker = 609 / 6.1 / 1.08 / 1.15 / 1.13 at theta = 0.05 / 0.1 / 0.2 / 0.3 / 0.5; the
 # water steady within 0.1-3.4 %.  With whole rows freed (session 29's E8): 190 / 6.9 / 0.62 / 0.61 / 0.59 of MPM.
 # At dl = 1 cm the fluxes differ by factors of 0.13-4.6: not converged (docs/numerics.md, "A mobile layer thinner
-# than a spacing").
+# than a spacing").  With --set materials.pvc_bed.erosion.bed_shear=false (no wall function, as the suspension runs
+# the dam break) the water stays steady and Phi / MPM = 13.7 / 1.67 / 0.45 / 0.71 / 0.38 (Wong-Parker 0.77-1.44
+# from theta = 0.2).
 # Run: wcmps study cases/studies/sheet_flow_transport_suspension.yaml --workers 2   (~17 min on 2 cores)
 study: sheet_flow_transport_suspension
 description: >
