@@ -178,8 +178,8 @@ def test_the_still_rows_reuse_their_sums_without_changing_the_run(bed):
 
 
 def test_grains_freed_as_a_suspension_move_more_and_nothing_ahead_moves():
-    """E8 (session 29): the free grains lose their Coulomb strength, so the water sets more sediment momentum going
-    than with the bed's own law; masses stay exact, the bed ahead of the water still rests."""
+    """E8 (sessions 29-30): the free grains' share of the mobile layer loses its Coulomb strength, so the water sets
+    more sediment momentum going than with the bed's own law; masses stay exact, the bed ahead of the water rests."""
     base = ["numerics.dl=0.01", "numerics.end_time=0.3", PARTICLE_BED]
     out = {}
     for law in ("bed", "suspension"):
@@ -190,4 +190,5 @@ def test_grains_freed_as_a_suspension_move_more_and_nothing_ahead_moves():
         assert m["mass_change_sediment"] == 0.0 and m["mass_change_water"] == 0.0
         assert m["ahead_sediment_moved_fraction"] == 0.0
         out[law] = summary["momentum"]["sediment"]["momentum"][0]
-    assert out["suspension"] > 1.2 * out["bed"] > 0.0  # measured 1.253 against 0.872 N s/m at 0.3 s
+    # measured 1.195 against 0.872 N s/m at 0.3 s (1.253 with whole rows, session 29)
+    assert out["suspension"] > 1.2 * out["bed"] > 0.0

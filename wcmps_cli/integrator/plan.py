@@ -258,7 +258,13 @@ def describe(plan: StepPlan, theta: float = 1.0) -> list[dict[str, str]]:
             )
         )
     if plan.suspension:
-        steps.append(("suspension", "the free grains: no yield stress, Krieger-Dougherty viscosity (E8)"))
+        steps.append(
+            (
+                "suspension",
+                "the free grains: their row's share f in the mobile layer flows, no yield stress, "
+                "Krieger-Dougherty viscosity / f^2 (E8)",
+            )
+        )
     if plan.gate:
         steps.append(("gate", "lifted at its speed; removed once it clears the material"))
     if plan.wall_velocity == WallVelocity.NO_SLIP_FACE:

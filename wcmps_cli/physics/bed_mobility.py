@@ -20,11 +20,11 @@ bed grain here moves only where the water erodes it:
   out of the viscous time step.  A grain moving outside the mobile layer (eroded, in suspension
   above z_b, sliding) keeps moving until it is slower than the rest speed (deposition).
 
-- E8 (a suspension, ``mobile_rheology: suspension``, issue 23 option b): a free grain (not held) has lost the
-  bed's Coulomb strength, as sheared, dilated grains do: its yield stress is 0 (an elastic stress returns to 0)
-  and its viscosity that of a dense suspension, Krieger & Dougherty's (1959) mu_w (1 - phi_s/phi_m)^(-2.5 phi_m)
-  with phi_m = 0.64 (0.044 Pa s for the PVC bed's phi_s = 0.58), in place of the bed's law
-  (:func:`suspend_free_grains`).
+- E8 (a suspension, ``mobile_rheology: suspension``, issue 23 option b): the share f of a free grain's row that
+  lies in the mobile layer has lost the bed's Coulomb strength, as sheared, dilated grains do, and flows over the
+  still rest of the row: its yield stress is 0 (an elastic stress returns to 0) and its viscosity mu_s / f^2, with
+  mu_s Krieger & Dougherty's (1959) mu_w (1 - phi_s/phi_m)^(-2.5 phi_m), phi_m = 0.64 (0.044 Pa s for the PVC
+  bed's phi_s = 0.58), in place of the bed's law (:func:`suspend_free_grains`).
 
 The held state is read from the velocity (a held grain has u = 0 exactly), so it needs no
 history of its own and a restart stays exact.  The per-strip kernels are serial: they do a few operations per
@@ -215,11 +215,9 @@ def hold_resting_bed(x, v, kind, phase, n_mat, lo0, dl, erodes, grain_d, theta_c
         depth = top[s] - x[i, 1]
         if not depth > 0.0:
             continue
-        th = theta[s]
-        if th > theta_c[k]:
-            layer = mobile_layer_depth(th, theta_c[k], grain_d[k], mobile_depth[k], sheet_coefficient[k])
-            if depth < max(layer, dl):
-                continue
+        layer = mobile_layer_depth(theta[s], theta_c[k], grain_d[k], mobile_depth[k], sheet_coefficient[k])
+        if layer > 0.0 and depth < max(layer, dl):
+            continue
         if v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] < rest_speed[k] * rest_speed[k]:
             held[i] = 1
             stood[i] = was_held
@@ -540,8 +538,9 @@ def suspend_free_grains(x, kind, phase, held, suspension_mu, n_mat, lo0, dl, top
     """E8: a free (not held) sediment row i < n_mat of a phase with suspension_mu > 0 [Pa s] stands for the bed
     material of its row, whose share f (:func:`row_fraction_in_layer`) in the mobile layer of its strip (E3) has lost
     the bed's Coulomb strength and flows as a suspension of viscosity suspension_mu, while the rest lies still on the
-    bed below it.  The two in series: tau_y = 0 [Pa] and mu_eff = min(suspension_mu / f, the law's mu_eff), in place
-    of its law's (model Eq. 2-5, S1); f = 0 (a grain still moving below the layer) keeps the law.  top, theta :
+    bed below it.  The two in series, with the particle carrying the row's mean velocity: tau_y = 0 [Pa] and
+    mu_eff = min(suspension_mu / f^2, the law's mu_eff), in place of its law's (model Eq. 2-5, S1); f = 0 (a grain
+    still moving below the layer) keeps the law.  top, theta :
     (n_strips,) the strips' bed surface [m] and Shields number (E1-E2); held : (n,) int8."""
     ns = top.shape[0]
     for i in prange(n_mat):
