@@ -123,24 +123,6 @@ def test_corrected_viscosity_leaves_a_quadratic_field_alone_and_damps_noise(latt
     assert (u * out).sum() < 0  # the limiter: every pair loses energy
 
 
-def test_corrected_viscosity_does_not_damp_a_layer_against_the_held_bed(lattice):
-    """A held bed grain (E4) is a wall to the damping: a layer sliding over held grains feels nothing from them,
-    as a layer over wall rows would, while the same held rows still moving in the sum would brake it."""
-    x, interior, nbr, cnt, re, kernel, n0, n1, lam = lattice
-    n = len(x)
-    kind, phase = np.ones(n, np.int8), np.zeros(n, np.int8)  # sediment
-    held = (x[:, 1] < 0.12).astype(np.int8)
-    u = np.where(held[:, None] == 1, 0.0, 1.0) * np.array([1.0, 0.0])  # a plug sliding on the held rows
-    zero3, zero1 = np.zeros((n, 3)), np.zeros(n)  # the plug's own gradient is 0: L reconstructs nothing
-    out = np.zeros((n, 2))
-    common = (nbr, cnt, n, re, kernel, 0.0, n0, lam, 2, np.array([0.4]))
-    corrected_artificial_viscosity(u, x, kind, phase, zero3, zero1, *common, held, True, out)
-    assert np.abs(out).max() == 0.0  # held rows get 0, and the free rows see no held neighbour
-    corrected_artificial_viscosity(u, x, kind, phase, zero3, zero1, *common, held, False, out)
-    base = (held == 0) & (x[:, 1] < 0.12 + re) & interior
-    assert base.any() and (out[base, 0] < 0).all()  # without E4 the held rows are particles at rest: a brake
-
-
 def test_sub_step_works_add_up_to_the_kinetic_energy_change():
     """The works add up to the kinetic energy's change, and the impulses of the same passes to the momentum's."""
     from wcmps_cli.codes import Momentum

@@ -15,7 +15,7 @@ from wcmps_cli.config.models import Material
 from wcmps_cli.geometry.primitives import lattice_block
 from wcmps_cli.geometry.scene import build_scene
 from wcmps_cli.integrator.plan import build_plan
-from wcmps_cli.operators.weights import lattice_constants
+from wcmps_cli.operators.weights import lattice_constants, weight_of_distances
 from wcmps_cli.params import from_case
 from wcmps_cli.physics import multiphase as mp
 from wcmps_cli.physics.eos import density_and_pressure
@@ -169,6 +169,43 @@ def test_smooth_interface_takes_the_tangential_push_of_a_rough_grain_surface():
     assert rms(particle[water, 0]) > 0.3  # m/s^2: a sideways push of a few per cent of g
     assert rms(smooth[water, 0]) < 0.2 * rms(particle[water, 0])
     assert rms(smooth[water, 1] - 9.81) < 1.5 * rms(particle[water, 1] - 9.81)
+
+
+def test_smooth_interface_sees_the_gradient_along_a_sheared_interface():
+    """Shear the lattice (x += 0.3 (y - 0.2)): a rigid strain keeps every row flat, but skews each kernel.  With a
+    pressure hydrostatic in y plus 200 Pa/m along x, the interface rows' same-phase pairs put a part of the steep
+    vertical gradient into their sum along the interface; the least-squares tangential part takes it out, so every
+    interface row feels the horizontal gradient as it is (PLAIN form: no p_min shift)."""
+    x, kind, phase, p, nbr, cnt, re, n0, rho0 = two_layer_lattice()
+    x = x.copy()
+    x[:, 0] += 0.3 * (x[:, 1] - 0.2)
+    p = p + 200.0 * x[:, 0]
+    nbr, cnt = neighbour_rows(x, len(x), re)
+    normal = np.zeros((len(x), 2))
+    mp.interface_normals(x, kind, phase, rho0, nbr, cnt, len(x), re, CUBIC, 0.0, NO_STILL, False, normal)
+    at = np.any(normal != 0.0, axis=1)
+    normal[at] = (0.0, -1.0)  # the bed's shape gives a flat bed its normal (bed_surface_normals); the kernel's skews
+    a = np.zeros((len(x), 2))
+    mp.pressure_acceleration_multiphase(
+        p, x, kind, phase, nbr, cnt, len(x), re, CUBIC, 0.0, n0, 2, rho0, int(PressureGradient.PLAIN), NO_HELD, False,
+        normal, True, False, a,
+    )  # fmt: skip
+    inner = (np.abs(x[:, 1] - 0.2) < 0.2 - re - DL) & (np.abs(x[:, 0] - 0.23) < 0.1)  # away from the lattice's edges
+    near = inner & (np.abs(x[:, 1] - 0.2) < re)
+    assert near.sum() > 40 and np.all(at[near])
+    expected = -200.0 / rho0[phase[near]]  # m/s^2
+    np.testing.assert_allclose(a[near, 0], expected, rtol=1e-6)
+    # the sum along the interface alone, divided by its own moment (session 11), leaks rho g into it
+    sxx, sxy, syy, sg = 0.0, 0.0, 0.0, np.zeros(2)
+    i = np.flatnonzero(near & (phase == 1))[0]
+    for j in nbr[i, : cnt[i]]:
+        r = x[j] - x[i]
+        w = weight_of_distances(np.array([np.hypot(*r)]), re, CUBIC)[0] / (r @ r)
+        if phase[j] == phase[i]:
+            sxx, sxy, syy = sxx + w * r[0] ** 2, sxy + w * r[0] * r[1], syy + w * r[1] ** 2
+            sg += (p[j] - p[i]) / rho0[1] * r * w
+    leaky = -(2 / n0) * sg[0] / ((2 / n0) * sxx)
+    assert abs(leaky - expected[0]) > 0.5 * abs(expected[0])  # 0.13 against the gradient's 0.15 m/s^2
 
 
 def test_pair_density_form_balances_gravity_at_the_interface_better_than_own_density():

@@ -114,9 +114,7 @@ def corrected_artificial_viscosity(
     a thin front, a few particles), is left out, so every pair only dissipates.  The pair term is antisymmetric
     (e_ji = -e_ij), so momentum is kept.  As the Laplacian form, it acts
     between material particles of one phase only (no wall friction).  nu_art : (n_phases,) alpha c0 dl of each
-    phase [m^2/s] (0: a phase it leaves alone).  With ``skip_held`` (E4) the held bed rows get 0, and a held grain
-    is not a neighbour either: it stands still as a wall row does, and the velocity's kink over it at the base of a
-    mobile layer is the layer's shear, not noise.
+    phase [m^2/s] (0: a phase it leaves alone).  Held bed rows (E4, ``skip_held``) get 0.
     """
     for i in prange(n_mat):
         out[i, 0] = 0.0
@@ -137,8 +135,6 @@ def corrected_artificial_viscosity(
             dy = x[j, 1] - x[i, 1]
             w = weight_r2(dx * dx + dy * dy, re, kernel)
             w = w if (kind[j] < N_MATERIAL_KINDS) & (phase[j] == ph) else 0.0  # a select, not a branch
-            if skip_held:  # a held grain is the bed's wall (E4): no damping against it, as against a wall row
-                w = 0.0 if held[j] != 0 else w
             jxx = lxx + strain[j, 0]
             jxy = lxy + strain[j, 1] + spin[j]
             jyx = lyx + strain[j, 1] - spin[j]

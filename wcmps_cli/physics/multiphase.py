@@ -160,12 +160,13 @@ def pressure_pair_sums(
     With ``project`` (a literal at each call; the smooth phase interface) a pair across phases enters both sums
     with its :func:`interface_offset` (r_ij . n) n: it pushes along the interface normal n only, so a rough grain
     surface is not a roughness to the water.  Its tangential part is then missing from the gradient along the
-    interface, which the same-phase pairs alone carry: that component of their sum is divided by their own second
-    moment t . (c sum_same r r^T w) . t (c = d/n0; 1 on a full stencil, about 1/2 at a flat interface, at most a
-    factor 2.5 applied), t the tangent of the cross pairs' mean normal, so that a pressure varying along the
-    interface is still seen in full.  Without this renormalisation the projection slowed the dam-break wave over a
-    rigid grain bed by 7 % (0.617 -> 0.575 of Ritter at 1 s, dl = 1 cm); with it, 0.650, and 0.610 over a bed whose
-    surface grains are jittered by dl/4, against 0.325 with the particle form (docs/numerics.md).
+    interface, which the same-phase pairs alone carry: that component becomes the tangential part of their
+    least-squares gradient (:func:`gradient_along_interface`; c = d/n0; their moment t . (c sum_same r r^T w) . t is
+    1 on a full stencil, about 1/2 at a flat interface), t the tangent of the cross pairs' mean normal, so that a
+    pressure varying along the interface is still seen in full.  Without this renormalisation the projection
+    slowed the dam-break wave over a rigid grain bed by 7 % (0.617 -> 0.575 of Ritter at 1 s, dl = 1 cm); with it,
+    0.650, and 0.610 over a bed whose surface grains are jittered by dl/4, against 0.325 with the particle form
+    (docs/numerics.md; session 11, before the least-squares part).
 
     With ``moments`` (a literal; not with ``project``) the same loop also returns the kernel's second moment
     M = c sum_j r_ij r_ij w_ij over every neighbour (model M12) and whether a material neighbour of another phase is
@@ -220,16 +221,44 @@ def pressure_pair_sums(
         ex += w * dx
         ey += w * dy
     if project:
-        nb = math.sqrt(nbx * nbx + nby * nby)
-        tx = -nby / nb if nb > 0.0 else 0.0
-        ty = nbx / nb if nb > 0.0 else 0.0
-        moment = c * (tx * tx * sxx + 2.0 * tx * ty * sxy + ty * ty * syy)
-        if moment > 0.0:
-            extra = min(1.0 / moment, 2.5) - 1.0
-            along = (sgx * tx + sgy * ty) * extra
-            gx += along * tx
-            gy += along * ty
+        gx, gy = gradient_along_interface(gx, gy, sgx, sgy, c * sxx, c * sxy, c * syy, nbx, nby)
     return gx, gy, ex, ey, c * mxx, c * mxy, c * myy, mixed
+
+
+MAX_TANGENTIAL_GAIN = 2.5  # the most the same-phase pairs' sum along an interface is scaled up [-]
+MIN_NORMAL_MOMENT = 0.2  # the same-phase pairs' normal moment below which no normal gradient is taken out [-]
+
+
+@njit(cache=True, inline="always")
+def gradient_along_interface(gx, gy, sgx, sgy, sxx, sxy, syy, nbx, nby):
+    """The pair sum (gx, gy) of an interface row with its component along the interface replaced by the
+    same-phase pairs' estimate of the gradient along it [Pa m/kg / m^2, as the sums].
+
+    (sgx, sgy) is the same-phase pairs' part of the sum and (sxx, sxy, syy) their second moment M (c sum r r^T w);
+    (nbx, nby) the sum of the cross pairs' normals, whose normal n and tangent t set the frame.  For a linear
+    pressure the same-phase sum is M grad p, so with a = t.M.t, b = t.M.n, m = n.M.n and G = (t.s, n.s) of that sum
+    the gradient along t is (G_t - (b/m) G_n) / (a - b^2/m): the least-squares gradient's tangential part (model
+    section 6, the phase interface).  The term (b/m) G_n takes out what the steep normal gradient (rho g under a
+    bed's water) puts into G_t where the row's neighbours are skewed (b != 0, a sheared layer); with b = 0 it is
+    G_t / a, the renormalisation of session 11.  The gain is capped at MAX_TANGENTIAL_GAIN, and the normal part is
+    taken out only where m >= MIN_NORMAL_MOMENT (a row with its own phase on the normal side too)."""
+    nb = math.sqrt(nbx * nbx + nby * nby)
+    if nb == 0.0:
+        return gx, gy
+    tx = -nby / nb
+    ty = nbx / nb
+    a = tx * tx * sxx + 2.0 * tx * ty * sxy + ty * ty * syy
+    b = -ty * tx * sxx + (tx * tx - ty * ty) * sxy + tx * ty * syy  # t.M.n, n = (-ty, tx): the sign of n cancels
+    m = ty * ty * sxx - 2.0 * tx * ty * sxy + tx * tx * syy
+    g_t = sgx * tx + sgy * ty
+    g_n = -sgx * ty + sgy * tx
+    if m >= MIN_NORMAL_MOMENT:
+        g_t -= b / m * g_n
+        a -= b * b / m
+    if a <= 0.0:
+        return gx, gy
+    along = g_t * min(1.0 / a, MAX_TANGENTIAL_GAIN) - (sgx * tx + sgy * ty)  # the new tangential part less the old
+    return gx + along * tx, gy + along * ty
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_MATH)
