@@ -194,17 +194,15 @@ def test_smooth_interface_sees_the_gradient_along_a_sheared_interface():
     near = inner & (np.abs(x[:, 1] - 0.2) < re)
     assert near.sum() > 40 and np.all(at[near])
     expected = -200.0 / rho0[phase[near]]  # m/s^2
-    np.testing.assert_allclose(a[near, 0], expected, rtol=1e-6)
-    # the sum along the interface alone, divided by its own moment (session 11), leaks rho g into it
-    sxx, sxy, syy, sg = 0.0, 0.0, 0.0, np.zeros(2)
+    np.testing.assert_allclose(a[near, 0], expected, rtol=1e-10)  # exact but for round-off (5e-15 measured)
+    # the premise: the sum along the interface alone, divided by its own moment (session 11), leaks rho g into it
     i = np.flatnonzero(near & (phase == 1))[0]
-    for j in nbr[i, : cnt[i]]:
-        r = x[j] - x[i]
-        w = weight_of_distances(np.array([np.hypot(*r)]), re, CUBIC)[0] / (r @ r)
-        if phase[j] == phase[i]:
-            sxx, sxy, syy = sxx + w * r[0] ** 2, sxy + w * r[0] * r[1], syy + w * r[1] ** 2
-            sg += (p[j] - p[i]) / rho0[1] * r * w
-    leaky = -(2 / n0) * sg[0] / ((2 / n0) * sxx)
+    j = nbr[i, : cnt[i]]
+    j = j[phase[j] == phase[i]]
+    r = x[j] - x[i]
+    w = weight_of_distances(np.hypot(r[:, 0], r[:, 1]), re, CUBIC) / (r * r).sum(axis=1)
+    # t = x on this horizontal interface; the factor d/n0 of the sum and of the moment cancels
+    leaky = -((p[j] - p[i]) / rho0[1] * r[:, 0] * w).sum() / (r[:, 0] ** 2 * w).sum()
     assert abs(leaky - expected[0]) > 0.5 * abs(expected[0])  # 0.13 against the gradient's 0.15 m/s^2
 
 

@@ -250,14 +250,15 @@ def gradient_along_interface(gx, gy, sgx, sgy, sxx, sxy, syy, nbx, nby):
     a = tx * tx * sxx + 2.0 * tx * ty * sxy + ty * ty * syy
     b = -ty * tx * sxx + (tx * tx - ty * ty) * sxy + tx * ty * syy  # t.M.n, n = (-ty, tx): the sign of n cancels
     m = ty * ty * sxx - 2.0 * tx * ty * sxy + tx * tx * syy
-    g_t = sgx * tx + sgy * ty
+    g_old = sgx * tx + sgy * ty
     g_n = -sgx * ty + sgy * tx
+    g_t = g_old
     if m >= MIN_NORMAL_MOMENT:
         g_t -= b / m * g_n
         a -= b * b / m
     if a <= 0.0:
         return gx, gy
-    along = g_t * min(1.0 / a, MAX_TANGENTIAL_GAIN) - (sgx * tx + sgy * ty)  # the new tangential part less the old
+    along = g_t * min(1.0 / a, MAX_TANGENTIAL_GAIN) - g_old  # the new tangential part less the old
     return gx + along * tx, gy + along * ty
 
 
