@@ -207,3 +207,13 @@ def runs_without_the_step(item) -> bool:
     """The pytest item needs no compiled step of the tests' cache: a unit test, or one marked ``no_step`` (it
     validates and stops, or compiles into a cache of its own).  Such tests run while the generic step compiles."""
     return is_unit_test(item) or item.get_closest_marker("no_step") is not None
+
+
+def timed_lines(args: list[str], env: dict[str, str], timeout: float = 300) -> tuple[list[tuple[float, str]], int]:
+    """(seconds since the start, line) of everything the command writes on stderr, and its exit code."""
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(args, env=env, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+    lines = [(time.perf_counter() - t0, line.rstrip("\n")) for line in proc.stderr]
+    code = proc.wait(timeout=timeout)
+    lines.append((time.perf_counter() - t0, "<exit>"))
+    return lines, code

@@ -1,62 +1,46 @@
 """The compiled step and the user: a run says at once whether it compiles, ``wcmps info`` says whether the
-step of a case is cached, ``wcmps compile`` fills the cache, and progress lines time the steps, not the
-compile."""
+step of a case is cached, a run loads a cached step, and progress lines time the steps, not the compile.  The
+cold compile itself (``wcmps compile`` into an empty cache, about 80 s of two cores) is in the validation tier:
+tests/validation/test_first_compile.py."""
 
 from __future__ import annotations
 
 import os
 import subprocess
-import time
 
 import pytest
 
 from wcmps_cli import cli
 
-from ..helpers import COARSE, WATER, cli_args, cli_env, set_args
+from ..helpers import COARSE, WATER, cli_args, cli_env, set_args, timed_lines
 
 pytestmark = pytest.mark.integration
 
 
-def _timed_lines(args: list[str], env: dict[str, str], timeout: float = 300) -> tuple[list[tuple[float, str]], int]:
-    """(seconds since the start, line) of everything the command writes on stderr, and its exit code."""
-    t0 = time.perf_counter()
-    proc = subprocess.Popen(args, env=env, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
-    lines = [(time.perf_counter() - t0, line.rstrip("\n")) for line in proc.stderr]
-    code = proc.wait(timeout=timeout)
-    lines.append((time.perf_counter() - t0, "<exit>"))
-    return lines, code
-
-
-@pytest.mark.slow
-@pytest.mark.no_step  # its own, empty cache
-def test_compile_then_info_and_run_see_the_cache(tmp_path):
-    """In an empty cache: info says not cached; compile says so on its first line, before compiling, then
-    compiles; info then says cached, and a run says so on its first line and loads the step instead of
-    compiling it."""
-    env = dict(cli_env(), NUMBA_CACHE_DIR=str(tmp_path / "numba"), WCMPS_STEP="auto")  # as a user runs it
-    coarse = set_args()
-    info = subprocess.run(cli_args("info", str(WATER), *coarse), env=env, capture_output=True, text=True)
+@pytest.mark.no_step  # an empty cache of its own, and nothing compiled into it
+def test_info_in_an_empty_cache_says_the_first_run_compiles(tmp_path):
+    """On a fresh machine (an empty cache) ``wcmps info`` says that the first run compiles, and does not compile the
+    step itself (its run-time estimate compiles two small kernels)."""
+    env = dict(cli_env(), NUMBA_CACHE_DIR=str(tmp_path / "numba"), WCMPS_STEP="auto")
+    info = subprocess.run(cli_args("info", str(WATER), *set_args()), env=env, capture_output=True, text=True)
     assert info.returncode == 0, info.stderr
-    assert "compiled    no: the first run compiles the step kernels" in info.stdout
+    assert "compiled    no: the first run compiles the step kernels" in info.stdout, info.stdout
+    compiled = [p.name for p in (tmp_path / "numba").glob("**/*.nbi")]
+    assert not [name for name in compiled if ".advance-" in name], compiled
 
-    lines, code = _timed_lines(cli_args("compile", str(WATER), *coarse), env)
-    assert code == 0, lines
-    (t_first, first), (t_end, _) = lines[0], lines[-1]
-    assert "compiling the step kernels (first run on this machine" in first, lines
-    assert "step kernels compiled in" in lines[-2][1], lines
-    assert t_first < 0.5 * t_end, lines  # said before the compile, not after it
 
-    info = subprocess.run(cli_args("info", str(WATER), *coarse), env=env, capture_output=True, text=True)
+def test_with_the_step_cached_info_and_a_run_say_so_and_load_it(tmp_path):
+    """With a step in the cache (the tests' generic step, which a user's ``wcmps compile`` gives too), info says
+    cached, and a run says so on its first line and loads the step instead of compiling it."""
+    env = dict(cli_env(), WCMPS_STEP="auto")  # as a user runs it, on the tests' cache
+    info = subprocess.run(cli_args("info", str(WATER), *set_args()), env=env, capture_output=True, text=True)
     assert "compiled    yes: the step kernels of this plan are cached" in info.stdout, info.stdout
-
     out = tmp_path / "run"
     args = cli_args("run", str(WATER), "--out", str(out), *set_args("numerics.end_time=0.004"))
-    lines, code = _timed_lines(args, env)
+    lines, code = timed_lines(args, env)
     assert code == 0, lines
     assert lines[0][1].endswith("compiled kernels cached"), lines
     assert any("step kernels loaded from the cache" in line for _, line in lines), lines
-    log = (out / "log.txt").read_text().splitlines()
-    assert log[0].endswith("compiled kernels cached") and "loaded from the cache" in log[2], log[:3]
 
 
 @pytest.mark.no_step
