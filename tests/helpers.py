@@ -217,3 +217,16 @@ def timed_lines(args: list[str], env: dict[str, str], timeout: float = 300) -> t
     code = proc.wait(timeout=timeout)
     lines.append((time.perf_counter() - t0, "<exit>"))
     return lines, code
+
+
+def check_a_cached_step_is_seen(env: dict[str, str], out: Path) -> list[str]:
+    """With the step of the coarse water dam break in the cache that ``env`` names: ``wcmps info`` says cached, and
+    a short run into ``out`` says so on its first line and loads the step instead of compiling it.  Returns the
+    lines of the run's log.txt."""
+    info = subprocess.run(cli_args("info", str(WATER), *set_args()), env=env, capture_output=True, text=True)
+    assert "compiled    yes: the step kernels of this plan are cached" in info.stdout, info.stdout
+    lines, code = timed_lines(cli_args("run", str(WATER), "--out", str(out), *set_args("numerics.end_time=0.004")), env)
+    assert code == 0, lines
+    assert lines[0][1].endswith("compiled kernels cached"), lines
+    assert any("step kernels loaded from the cache" in line for _, line in lines), lines
+    return (out / "log.txt").read_text().splitlines()

@@ -12,7 +12,7 @@ import pytest
 
 from wcmps_cli import cli
 
-from ..helpers import COARSE, WATER, cli_args, cli_env, set_args, timed_lines
+from ..helpers import COARSE, WATER, check_a_cached_step_is_seen, cli_args, cli_env, set_args
 
 pytestmark = pytest.mark.integration
 
@@ -32,15 +32,7 @@ def test_info_in_an_empty_cache_says_the_first_run_compiles(tmp_path):
 def test_with_the_step_cached_info_and_a_run_say_so_and_load_it(tmp_path):
     """With a step in the cache (the tests' generic step, which a user's ``wcmps compile`` gives too), info says
     cached, and a run says so on its first line and loads the step instead of compiling it."""
-    env = dict(cli_env(), WCMPS_STEP="auto")  # as a user runs it, on the tests' cache
-    info = subprocess.run(cli_args("info", str(WATER), *set_args()), env=env, capture_output=True, text=True)
-    assert "compiled    yes: the step kernels of this plan are cached" in info.stdout, info.stdout
-    out = tmp_path / "run"
-    args = cli_args("run", str(WATER), "--out", str(out), *set_args("numerics.end_time=0.004"))
-    lines, code = timed_lines(args, env)
-    assert code == 0, lines
-    assert lines[0][1].endswith("compiled kernels cached"), lines
-    assert any("step kernels loaded from the cache" in line for _, line in lines), lines
+    check_a_cached_step_is_seen(dict(cli_env(), WCMPS_STEP="auto"), tmp_path / "run")  # as a user runs it
 
 
 @pytest.mark.no_step

@@ -9,7 +9,7 @@ import subprocess
 
 import pytest
 
-from ..helpers import WATER, cli_args, cli_env, set_args, timed_lines
+from ..helpers import WATER, check_a_cached_step_is_seen, cli_args, cli_env, set_args, timed_lines
 
 pytestmark = pytest.mark.validation
 
@@ -33,14 +33,5 @@ def test_compile_then_info_and_run_see_the_cache(tmp_path):
     assert "step kernels compiled in" in lines[-2][1], lines
     assert t_first < 0.5 * t_end, lines  # said before the compile, not after it
 
-    info = subprocess.run(cli_args("info", str(WATER), *coarse), env=env, capture_output=True, text=True)
-    assert "compiled    yes: the step kernels of this plan are cached" in info.stdout, info.stdout
-
-    out = tmp_path / "run"
-    args = cli_args("run", str(WATER), "--out", str(out), *set_args("numerics.end_time=0.004"))
-    lines, code = timed_lines(args, env)
-    assert code == 0, lines
-    assert lines[0][1].endswith("compiled kernels cached"), lines
-    assert any("step kernels loaded from the cache" in line for _, line in lines), lines
-    log = (out / "log.txt").read_text().splitlines()
+    log = check_a_cached_step_is_seen(env, tmp_path / "run")
     assert log[0].endswith("compiled kernels cached") and "loaded from the cache" in log[2], log[:3]
