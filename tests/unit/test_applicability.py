@@ -314,6 +314,26 @@ def test_the_bed_shear_laws_band_lies_below_the_frictionless_one_and_needs_the_l
     assert off.skipped == {} and not any("log_law" in k for k in erosional_metrics(off, 0.5))
 
 
+def test_each_band_says_what_the_erosion_costs_its_front_against_the_same_model_over_a_fixed_bed():
+    """The two-layer model over a bed that cannot erode (m = 0), with each band's friction: the band's own
+    mobile/fixed-bed front ratio, and the run's front over the fixed bed's, while the fixed-bed wave is inside the
+    domain."""
+    probe = make_probe(load_case(EROSIONAL, COARSE_REFERENCE))
+    slow, fast = erosional_metrics(probe, 0.3), erosional_metrics(probe, 0.6)
+    for t in ("t0.25", "t0.5", "t0.75"):
+        free = [fast[f"mobile_over_fixed_bed_front_reference_{e}_{t}"] for e in ("lo", "hi")]
+        law = [fast[f"mobile_over_fixed_bed_front_log_law_reference_{e}_{t}"] for e in ("lo", "hi")]
+        assert 0.0 < free[0] <= free[1] < 1.0 and 0.0 < law[0] <= law[1] <= 1.0, (free, law)  # erosion slows it
+        assert free[1] < law[0], (free, law)  # and costs less where the bed's friction holds both fronts back
+        for which in ("", "log_law_"):  # the run's front against the fixed bed's: proportional to the run's
+            key = f"front_over_{which}fixed_bed_reference_{t}"
+            assert fast[key] == pytest.approx(2.0 * slow[key], rel=1e-12)
+            assert fast[key] > fast[f"front_over_ritter_{t}"]  # the fixed-bed model's front is behind Ritter's
+    # without friction the fixed-bed wave reaches the end of the domain (2.5 m) before 1 s: no ratio then
+    assert "mobile_over_fixed_bed_front_reference_lo_t1" not in fast and "front_over_fixed_bed_reference_t1" not in fast
+    assert "mobile_over_fixed_bed_front_log_law_reference_lo_t1" in fast
+
+
 def test_the_band_needs_a_bed_of_grains_with_a_friction_angle_and_scales_with_the_depth():
     newtonian = ["materials.pvc_bed.rheology={model: newtonian, viscosity: 1.0}", PARTICLE_BED]  # no friction angle
     plain = load_case(EROSIONAL, [*COARSE_REFERENCE, *newtonian])

@@ -37,11 +37,15 @@ run's distance outside the band: 0 inside, negative below its low edge, positive
 for the figures ``front_over_ritter``, ``scour_at_gate`` and ``surface_at_gate`` (scour and level taken
 over the same strips as the run's, the scour counting the sheet's grains as bed like the particle count
 does); ``scour_at_gate_static_bed_reference_lo/hi_m_t<T>`` (the lowering of the bed under the sheet);
-``reference_sheet_coefficient_lo/hi``.  The band is left out with Ritter's front, and where the bed is
+``reference_sheet_coefficient_lo/hi``; what the erosion costs the band's front, against the same model over a
+bed that cannot erode (m = 0) with each end's friction: ``mobile_over_fixed_bed_front_reference_lo/hi_t<T>``, and
+the run's front over that fixed-bed front, ``front_over_fixed_bed_reference_t<T>`` (both left out once the
+fixed-bed wave has reached the domain's end).  The band is left out with Ritter's front, and where the bed is
 not of one material with grains and a friction angle.  Where the bed has a bed-shear law over the flow
 depth (``erosion.bed_shear``, model E5) and ``analysis.reference_bed_shear_law`` (default), the same figures
 against the two-layer band resisted in its momentum by that law, with the bed's k_s
-(``<figure>_log_law_reference_lo/hi[_m]_t<T>``, ``<figure>_outside_log_law_reference[_m]_t<T>``): the band
+(``<figure>_log_law_reference_lo/hi[_m]_t<T>``, ``<figure>_outside_log_law_reference[_m]_t<T>``,
+``mobile_over_fixed_bed_front_log_law_reference_lo/hi_t<T>``, ``front_over_log_law_fixed_bed_reference_t<T>``): the band
 the case's own physics should reach, where the frictionless band is the experiment's self-similar wave.
 """
 
@@ -147,6 +151,8 @@ class ReferenceBand:
     t: np.ndarray  # times since the release [s]
     ends: tuple[list[two_layer.Profile], list[two_layer.Profile]]  # the profiles of each end at t
     roughness: float | None = None  # k_s [m] of the log-law friction in the momentum balance (then c_f is 0, 0)
+    # the same model over a fixed bed (m = 0) with each end's friction: what a bed that cannot erode would give
+    fixed: tuple[list[two_layer.Profile], list[two_layer.Profile]] | None = None
 
     def at(self, t: float) -> tuple[two_layer.Profile, two_layer.Profile]:
         """The profiles of both ends at the band's time nearest t [s]."""
@@ -157,6 +163,11 @@ class ReferenceBand:
         """(low, high) of a figure of the profile over both ends, at time t [s]."""
         values = [float(of(p)) for p in self.at(t)]
         return min(values), max(values)
+
+    def fixed_at(self, t: float) -> tuple[two_layer.Profile, two_layer.Profile]:
+        """The fixed-bed profiles with each end's friction at the band's time nearest t [s]."""
+        k = int(np.argmin(np.abs(self.t - t)))
+        return self.fixed[0][k], self.fixed[1][k]
 
 
 def outside(value: float, lo: float, hi: float) -> float:
@@ -447,27 +458,30 @@ class ErosionalDamBreakProbe(Probe):
         resist = c_f if cfg.reference_friction_in_momentum and not log_law else (0.0, 0.0)
         roughness = self.roughness if log_law else None
         res = reservoir(self.case)
-        try:
-            ends = tuple(
-                two_layer.solve(
-                    self.h0,
-                    bed,
-                    mk,
-                    times,
-                    x_gate=self.gate_x,
-                    domain=(self.case.domain.lo[0], self.case.domain.hi[0]),
-                    reservoir_start=res.block.lo[0],
-                    c_f=ck,
-                    roughness=roughness,
-                    g=self.g,
-                    n_cells=cfg.reference_cells,
-                )
-                for mk, ck in zip(m, resist)
+
+        def solve(mk: float, ck: float) -> list[two_layer.Profile]:
+            return two_layer.solve(
+                self.h0,
+                bed,
+                mk,
+                times,
+                x_gate=self.gate_x,
+                domain=(self.case.domain.lo[0], self.case.domain.hi[0]),
+                reservoir_start=res.block.lo[0],
+                c_f=ck,
+                roughness=roughness,
+                g=self.g,
+                n_cells=cfg.reference_cells,
             )
+
+        try:
+            ends = tuple(solve(mk, ck) for mk, ck in zip(m, resist))
+            fixed_lo = solve(0.0, resist[0])
+            fixed = (fixed_lo, fixed_lo if resist[1] == resist[0] else solve(0.0, resist[1]))
         except ValueError as exc:
             self.skip(LOG_LAW if log_law else REFERENCE, f"the two-layer model has no solution for the scene: {exc}")
             return None
-        self._bands[log_law] = ReferenceBand(m=m, c_f=resist, t=times, ends=ends, roughness=roughness)
+        self._bands[log_law] = ReferenceBand(m=m, c_f=resist, t=times, ends=ends, roughness=roughness, fixed=fixed)
         return self._bands[log_law]
 
     def reference_metrics(self, d: dict[str, np.ndarray]) -> dict[str, float]:
@@ -518,6 +532,16 @@ class ErosionalDamBreakProbe(Probe):
                 out[f"{ref}_lo_{unit}{tag}"], out[f"{ref}_hi_{unit}{tag}"] = lo, hi
                 if sim is not None:
                     out[f"{name}_outside_{which}reference_{unit}{tag}"] = outside(sim, lo, hi)
+            # the band's own mobile/fixed-bed front ratio (each end against the fixed bed of its friction), and the
+            # run's front against the fixed-bed model's; not once the fixed-bed wave has reached the domain's end
+            mobile = [two_layer.front(p, self.gate_x, self.h0) for p in band.at(t_ref)]
+            fixed = [two_layer.front(p, self.gate_x, self.h0) for p in band.fixed_at(t_ref)]
+            cell = (self.case.domain.hi[0] - self.case.domain.lo[0]) / self.cfg.reference_cells
+            if max(fixed) < self.case.domain.hi[0] - self.gate_x - 2.0 * cell:
+                ratios = [a / b for a, b in zip(mobile, fixed)]
+                out[f"mobile_over_fixed_bed_front_{which}reference_lo_{tag}"] = min(ratios)
+                out[f"mobile_over_fixed_bed_front_{which}reference_hi_{tag}"] = max(ratios)
+                out[f"front_over_{which}fixed_bed_reference_{tag}"] = float(d["front_x"][k]) / max(fixed)
             if which:
                 continue  # the bed under the sheet: of the main band only
             lo, hi = band.range(lambda p: two_layer.scour_at(p, centre, b0, half, static_bed=True), t_ref)
