@@ -154,20 +154,16 @@ class ReferenceBand:
     # the same model over a fixed bed (m = 0) with each end's friction: what a bed that cannot erode would give
     fixed: tuple[list[two_layer.Profile], list[two_layer.Profile]] | None = None
 
-    def at(self, t: float) -> tuple[two_layer.Profile, two_layer.Profile]:
-        """The profiles of both ends at the band's time nearest t [s]."""
+    def at(self, t: float, fixed: bool = False) -> tuple[two_layer.Profile, two_layer.Profile]:
+        """The profiles of both ends at the band's time nearest t [s]; with ``fixed``, those over the fixed bed."""
         k = int(np.argmin(np.abs(self.t - t)))
-        return self.ends[0][k], self.ends[1][k]
+        lo, hi = self.fixed if fixed else self.ends
+        return lo[k], hi[k]
 
     def range(self, of: Callable[[two_layer.Profile], float], t: float) -> tuple[float, float]:
         """(low, high) of a figure of the profile over both ends, at time t [s]."""
         values = [float(of(p)) for p in self.at(t)]
         return min(values), max(values)
-
-    def fixed_at(self, t: float) -> tuple[two_layer.Profile, two_layer.Profile]:
-        """The fixed-bed profiles with each end's friction at the band's time nearest t [s]."""
-        k = int(np.argmin(np.abs(self.t - t)))
-        return self.fixed[0][k], self.fixed[1][k]
 
 
 def outside(value: float, lo: float, hi: float) -> float:
@@ -535,7 +531,7 @@ class ErosionalDamBreakProbe(Probe):
             # the band's own mobile/fixed-bed front ratio (each end against the fixed bed of its friction), and the
             # run's front against the fixed-bed model's; not once the fixed-bed wave has reached the domain's end
             mobile = [two_layer.front(p, self.gate_x, self.h0) for p in band.at(t_ref)]
-            fixed = [two_layer.front(p, self.gate_x, self.h0) for p in band.fixed_at(t_ref)]
+            fixed = [two_layer.front(p, self.gate_x, self.h0) for p in band.at(t_ref, fixed=True)]
             cell = (self.case.domain.hi[0] - self.case.domain.lo[0]) / self.cfg.reference_cells
             if max(fixed) < self.case.domain.hi[0] - self.gate_x - 2.0 * cell:
                 ratios = [a / b for a, b in zip(mobile, fixed)]
