@@ -23,5 +23,5 @@ variants:
     label: bed held (no erosion)
     set: [materials.pvc_bed.erosion.bed_load=none, materials.pvc_bed.erosion.critical_shields=1000.0]
 columns: [front_over_ritter_t0.25, front_over_ritter_t0.5, front_over_ritter_t0.75, front_over_ritter_t1,
-          front_over_ritter_outside_log_law_reference_t1, scour_at_gate_m_t0.5, scour_at_gate_m_t1, bed_rises_m_t1,
+          front_over_ritter_outside_log_law_reference_t1, front_over_log_law_fixed_bed_reference_t1, scour_at_gate_m_t0.5, scour_at_gate_m_t1, bed_rises_m_t1,
           surface_at_gate_m_t1, ahead_sediment_max_displacement_over_dl, mass_change_sediment]

@@ -25,5 +25,5 @@ variants:
   - name: shipped
     label: the case as shipped
 columns: [front_over_ritter_t0.25, front_over_ritter_t0.5, front_over_ritter_t0.75, front_over_ritter_t1,
-          front_over_ritter_outside_log_law_reference_t1, scour_at_gate_m_t1, scour_at_gate_max_m,
+          front_over_ritter_outside_log_law_reference_t1, front_over_log_law_fixed_bed_reference_t1, scour_at_gate_m_t1, scour_at_gate_max_m,
           sediment_momentum_share_t1, bed_rises_m_t1, ahead_sediment_max_displacement_over_dl, mass_change_sediment]
