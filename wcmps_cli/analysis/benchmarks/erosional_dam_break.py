@@ -150,9 +150,9 @@ class ReferenceBand:
     c_f: tuple[float, float]  # bed friction in the momentum balance [-] (0, 0: frictionless)
     t: np.ndarray  # times since the release [s]
     ends: tuple[list[two_layer.Profile], list[two_layer.Profile]]  # the profiles of each end at t
-    roughness: float | None = None  # k_s [m] of the log-law friction in the momentum balance (then c_f is 0, 0)
     # the same model over a fixed bed (m = 0) with each end's friction: what a bed that cannot erode would give
-    fixed: tuple[list[two_layer.Profile], list[two_layer.Profile]] | None = None
+    fixed: tuple[list[two_layer.Profile], list[two_layer.Profile]]
+    roughness: float | None = None  # k_s [m] of the log-law friction in the momentum balance (then c_f is 0, 0)
 
     def at(self, t: float, fixed: bool = False) -> tuple[two_layer.Profile, two_layer.Profile]:
         """The profiles of both ends at the band's time nearest t [s]; with ``fixed``, those over the fixed bed."""
